@@ -73,6 +73,7 @@ json abort_to_json(const AbortConfig& a) {
       {"max_radial_fraction", a.max_radial_fraction},
       {"vc_rate_deg_s", a.vc_rate_rad_s * kRadToDeg},
       {"roll_deg", a.roll_rad * kRadToDeg},
+      {"intermediate_altitude_ft", a.intermediate_altitude_ft},
       {"terminal_energy",
        {{"velocity_fps", a.terminal_velocity_fps}, {"altitude_ft", a.terminal_altitude_ft}}},
       {"burnout_fit", {{"a0", a.fit_a0}, {"a1", a.fit_a1}, {"a2", a.fit_a2}}},
@@ -230,11 +231,23 @@ json builtin_scenario(const std::string& name) {
     LaunchScenario s = nominal();
     s.name = name;
     s.abort.enabled = true;
-    s.abort.time_s = 260.0;
+    s.abort.time_s = 245.0;
     s.abort.mode = AbortMode::kDownrange;
     s.abort.site_name = "Argentia, Newfoundland";
     s.abort.site_lat_rad = 47.29 * kDegToRad;
     s.abort.site_lon_rad = -53.98 * kDegToRad;
+    // Found by a scan (docs/aborts.md). The orbiter is already at ~270,000 ft: an intermediate
+    // target at 240,000 ft, the radial command limited to half the thrust, TTDI 5 s. The burn
+    // ends on T_GO with ~560,000 lb of propellant aboard, so the fit is this vehicle's coasts at
+    // 900,000 lb (`lass burnout-fit --weight-lb 900000 --from-fps 9000 --to-fps 21000
+    // --samples 25`), and the heavy orbiter's glide crosses 100,000 ft near 3,500 ft/s.
+    s.abort.intermediate_altitude_ft = 240000.0;
+    s.abort.max_radial_fraction = 0.5;
+    s.abort.open_loop_s = 5.0;
+    s.abort.terminal_velocity_fps = 3500.0;
+    s.abort.fit_a0 = 0.24077;
+    s.abort.fit_a1 = 0.93563;
+    s.abort.fit_a2 = -0.38781;
     return scenario_to_json(s, "");
   }
   if (is_nesc_scenario(name)) return nesc_scenario(name);
@@ -471,7 +484,7 @@ LoadedScenario load_scenario(const std::string& path) {
       if (!in) throw ValidationError(path, {{"", "cannot open the file for reading"}});
       doc = json::parse(in);
     }
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse_error; out_of_range for 1e400 (docs/fuzzing.md)
     throw ValidationError(path == "-" ? "<stdin>" : path,
                           {{"", std::string("malformed JSON: ") + e.what()}});
   }

@@ -177,11 +177,41 @@ AbortGuidanceOutput AbortGuidance::update(const AbortGuidanceInput& in) {
   t_go_initialised_ = true;
   v_bo_ = tg.v_bo_fps;
 
+  const bool open_loop = in.time_s - config_.abort_time_s < config_.open_loop_s;
+  if (!open_loop && config_.freeze_short_tgo_steering && have_output_ &&
+      last_.mode == AbortGuidanceMode::kClosedLoop &&
+      (frozen_ || t_go < config_.closed_loop_short_tgo_s)) {
+    // Short T_GO: eq 12's rate gain 1 / T_GO grows without bound as T_GO -> 0, so a residual
+    // R-dot of a hundred ft/s turns the thrust to the radial in the last seconds and the
+    // downrange speed is never reached (T_GO then grows again). Explicit guidance schemes hold
+    // the steering there: the last eq-11 thrust direction and attitude are flown to cut-off,
+    // and T_GO counts down the velocity to be gained along that thrust (the residual normal to
+    // it is small by then).
+    if (!frozen_) {
+      frozen_ = true;
+      frozen_a_dp_ = last_.a_dp_fps2.normalized();
+      frozen_attitude_ = last_.attitude;
+    }
+    out.tgo = time_to_go(std::max(0.0, out.tdvg_fps.dot(g * frozen_a_dp_)), in.thrust_accel_fps2,
+                         in.accel_limit_fps2, in.exhaust_velocity_fps);
+    out.t_go_s = out.tgo.t_go_s;
+    t_go_ = out.t_go_s;
+    out.mode = AbortGuidanceMode::kClosedLoop;
+    out.short_tgo = true;
+    out.steering_frozen = true;
+    out.tag_fps2 = a_t * (g * frozen_a_dp_);
+    out.a_dp_unmodified_fps2 = a_t * frozen_a_dp_;
+    out.a_dp_fps2 = out.a_dp_unmodified_fps2;
+    out.attitude = frozen_attitude_;
+    out.cutoff_requested = out.t_go_s < config_.cutoff_tgo_s;
+    last_ = out;
+    return last_;
+  }
+
   const double r = in.r_p_ft.norm();  // R_G = [|R_P|, 0, 0]
   const double dr = tg.r_dg_ft.x() - r;
   const double rdot = v_g.x();
   double rdd = 0, ydd = 0;
-  const bool open_loop = in.time_s - config_.abort_time_s < config_.open_loop_s;
   if (open_loop) {
     // Weighted open loop. The OCR reads R-dd_G = K1 (R-dot_D - R) + ...; a position gain acts on
     // the position error, R_D - R. Y-dd_G = 0 keeps the launch plane.

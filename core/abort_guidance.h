@@ -34,8 +34,12 @@ struct AbortGuidanceConfig {
   // (the plumbline frame with U_q = Y_P), the same law without the pad-vertical approximation.
   bool open_loop_platform_axes = true;
   double closed_loop_short_tgo_s = 5;  // below this T_GO equation 12 replaces 11
-  double cutoff_tgo_s = 1;             // engine cut-off request below this T_GO (5.1)
-  int max_tgo_iterations = 10;         // TARGET <-> V_GG <-> T_GO fixed point per pass
+  // Below closed_loop_short_tgo_s: true holds the last steering (A_DP direction and attitude) to
+  // cut-off and counts T_GO down from the velocity to be gained along that thrust; false flies
+  // eq 12, whose 1/T_GO rate gain turns the thrust toward the radial as T_GO -> 0 (see the doc).
+  bool freeze_short_tgo_steering = true;
+  double cutoff_tgo_s = 1;      // engine cut-off request below this T_GO (5.1)
+  int max_tgo_iterations = 10;  // TARGET <-> V_GG <-> T_GO fixed point per pass
   double tgo_tolerance_s = 1e-3;
   double major_cycle_s = 1;
   // Closed loop: the radial command of eqs 11/12 limited to this fraction of A_T, so that some
@@ -73,7 +77,8 @@ struct AbortGuidanceOutput {
   double g_eff_fps2 = 0;              // signed radial effective gravity now
   double g_av_fps = 0;                // gravity velocity loss over T_GO, 1/2 (g_eff + g_fin) T_GO
   double k1 = 0, k2 = 0;              // open-loop gains used (0 in closed loop)
-  bool short_tgo = false;             // equation 12 used
+  bool short_tgo = false;             // equation 12 used (or the steering held below it)
+  bool steering_frozen = false;       // short T_GO: the latched thrust direction flown
   bool acceleration_limited = false;  // R-dd^2 + Y-dd^2 > A_T^2: scaled, Z-dd = 0
   bool vc_active = false;             // A_DP turned by the VC rotation this pass
   bool vc_via_x = false;              // ... toward X_P (first phase)
@@ -105,6 +110,10 @@ class AbortGuidance {
   double t_go_time_s_ = 0;
   bool t_go_initialised_ = false;
   double v_bo_ = 0;
+  // Short-T_GO steering hold: latched A_DP (platform) and attitude.
+  bool frozen_ = false;
+  Eigen::Vector3d frozen_a_dp_ = Eigen::Vector3d::Zero();
+  EulerAngles frozen_attitude_;
   // VC state: the previous pass's A_D (the A_T of the next), the phase toward X_P.
   bool vc_started_ = false;
   bool vc_phase_x_ = false;

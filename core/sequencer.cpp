@@ -260,6 +260,16 @@ struct Simulation::Impl {
       mdot = u.mass_flow_slug_s * throttle;
       if (phase == Phase::kOrbiterBurn)
         fraction = std::min(fraction, insertion_fraction(thrust, dt));
+      if (phase == Phase::kAbortBurn && abort_cutoff_at_s >= 0.0 &&
+          t + dt >= abort_cutoff_at_s - 1e-9) {
+        // ABGUID's T_GO < 1 s cut-off, at the scheduled time inside this step.
+        const double tgo_fraction = std::clamp((abort_cutoff_at_s - t) / dt, 0.0, 1.0);
+        if (tgo_fraction <= fraction) {
+          fraction = tgo_fraction;
+          abort_tgo_cut_ = true;
+          engines_off_after_step_ = true;
+        }
+      }
       thrust.force_lbf *= fraction;
       thrust.moment_ftlbf *= fraction;
       mdot *= fraction;

@@ -39,7 +39,9 @@ def main():
     axes[1].set_ylabel("terminal range to site (nmi)")
     axes[1].axhline(50, color="#2e8b57", lw=0.8, ls="--")
     axes[1].legend(fontsize=8)
-    axes[2].set_ylabel("peak acceleration (g)")
+    # Log scale: a tumbling or diverged loss reaches absurd loads that would flatten the rest.
+    axes[2].set_yscale("log")
+    axes[2].set_ylabel("peak acceleration (g, log)")
     axes[2].set_xlabel("abort time from liftoff (s)")
     for ax in axes[1:]:
         ax.grid(alpha=0.3)

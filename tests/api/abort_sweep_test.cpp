@@ -64,6 +64,50 @@ TEST(AbortScenario, BuiltinsAreCompleteAbortScenarios) {
   }
 }
 
+TEST(AbortScenario, BothDefaultAbortsEndInSuccess) {
+  // Issue 5: the terminal energy state within 50 nmi of the site, 100,000-150,000 ft, the
+  // post-burnout normal load within the orbiter's limit. The downrange burn ends on T_GO (with
+  // propellant left), the return to the launch site on propellant depletion.
+  for (const char* name : {"abort-launch-site", "abort-downrange"}) {
+    const LoadedScenario sc = scenario_from_json(builtin_scenario(name), name);
+    const SimulationResult r = simulate(sc.vehicle, sc.scenario);
+    ASSERT_TRUE(r.abort && r.abort->terminal_reached) << name;
+    const AbortConfig& a = sc.scenario.abort;
+    EXPECT_EQ(r.abort->outcome, "success") << name << ": " << r.abort->outcome_reason;
+    EXPECT_LE(r.abort->terminal_range_to_site_nmi, a.max_range_nmi) << name;
+    EXPECT_GE(r.abort->terminal_altitude_ft, a.min_altitude_ft) << name;
+    EXPECT_LE(r.abort->terminal_altitude_ft, a.max_altitude_ft) << name;
+    EXPECT_LE(r.abort->max_normal_load_g, a.load_limit_g) << name;
+    ASSERT_GT(r.abort->cutoff_t_s, r.abort->commanded_t_s) << name;
+    const bool downrange = a.mode == AbortMode::kDownrange;
+    EXPECT_EQ(r.abort->cutoff_reason, downrange ? "tgo" : "fuel") << name;
+    // Events in order: commanded, closed loop, cut-off, terminal energy state.
+    std::vector<std::string> kinds;
+    for (const auto& e : r.events)
+      if (e.kind == "abort_commanded" || e.kind == "closed_loop_start" ||
+          e.kind == "abort_cutoff" || e.kind == "terminal_energy_state")
+        kinds.push_back(e.kind);
+    EXPECT_THAT(kinds, ::testing::ElementsAre("abort_commanded", "closed_loop_start",
+                                              "abort_cutoff", "terminal_energy_state"))
+        << name;
+  }
+}
+
+TEST(AbortScenario, EveryAbortFieldIsInTheCanonicalFormAndTheHash) {
+  // A field read but not written back would be lost on a round trip and missing from the hash.
+  const json base = builtin_scenario("abort-downrange");
+  const LoadedScenario a = scenario_from_json(base, "a");
+  json changed = base;
+  changed["abort"]["intermediate_altitude_ft"] = 210000.0;
+  const LoadedScenario b = scenario_from_json(changed, "b");
+  EXPECT_DOUBLE_EQ(b.scenario.abort.intermediate_altitude_ft, 210000.0);
+  EXPECT_EQ(b.canonical["abort"]["intermediate_altitude_ft"].get<double>(), 210000.0);
+  EXPECT_NE(a.hash, b.hash);
+  const LoadedScenario again = scenario_from_json(b.canonical, "again");
+  EXPECT_EQ(again.hash, b.hash);
+  EXPECT_DOUBLE_EQ(again.scenario.abort.intermediate_altitude_ft, 210000.0);
+}
+
 TEST(Telemetry, EverySampleKeyIsInTheDictionaryAndEveryEntryInEverySample) {
   const LoadedScenario sc = scenario_from_json(builtin_scenario("abort-launch-site"), "t");
   const SimulationResult r = simulate(sc.vehicle, sc.scenario);

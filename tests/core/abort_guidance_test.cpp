@@ -10,6 +10,7 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <cstdio>
+#include <vector>
 
 #include "core/constants.h"
 #include "core/earth.h"
@@ -306,6 +307,52 @@ TEST(AbortGuidance, DownrangeAbortReachesTheIntermediateTarget) {
   EXPECT_NEAR(v.y(), o.target.v_dg_fps.y(), 5.0);
   EXPECT_NEAR(v.z(), o.target.v_dg_fps.z(), 20.0);
   EXPECT_TRUE(o.target.converged);
+}
+
+TEST(AbortGuidance, ShortTimeToGoHoldsTheLastSteeringAndCountsDownToCutoff) {
+  // The point-mass downrange abort of the previous test: below T_GO 5 s the attitude and thrust
+  // direction of the last eq-11 pass are held and T_GO falls by the pass interval each pass.
+  AbortGuidanceConfig c = config_for(25, 300);
+  c.open_loop_s = 10;
+  AbortGuidance g(c);
+  AbortGuidanceInput in = state(300, 300000, 1.5e6, 500, 10000);
+  const double mu = c.targeting.earth.mu_ft3_s2;
+  double m = 1.0;
+  std::vector<AbortGuidanceOutput> passes;
+  for (int k = 0; k < 400; ++k) {
+    in.thrust_accel_fps2 = 40.0 / m;
+    passes.push_back(g.update(in));
+    const AbortGuidanceOutput& o = passes.back();
+    if (o.cutoff_requested) break;
+    const double a = std::min(40.0 / m, kAl);
+    const Eigen::Vector3d thrust = a * o.a_dp_fps2.normalized();
+    for (int j = 0; j < 10; ++j) {
+      const Eigen::Vector3d grav = -mu * in.r_p_ft / std::pow(in.r_p_ft.norm(), 3);
+      in.v_p_fps += (thrust + grav) * 0.1;
+      in.r_p_ft += in.v_p_fps * 0.1;
+      m -= m * a / kVe * 0.1;
+    }
+    in.time_s += 1.0;
+  }
+  ASSERT_TRUE(passes.back().cutoff_requested);
+  size_t first_frozen = 0;
+  while (first_frozen < passes.size() && !passes[first_frozen].steering_frozen) ++first_frozen;
+  ASSERT_GT(first_frozen, 1u);
+  ASSERT_LT(first_frozen, passes.size());
+  const AbortGuidanceOutput& latch = passes[first_frozen - 1];  // the last eq-11 pass
+  EXPECT_FALSE(latch.short_tgo);
+  EXPECT_GE(latch.t_go_s, c.closed_loop_short_tgo_s - 1.5);
+  for (size_t i = first_frozen; i < passes.size(); ++i) {
+    const AbortGuidanceOutput& o = passes[i];
+    EXPECT_TRUE(o.steering_frozen && o.short_tgo) << i;
+    EXPECT_EQ(o.attitude.theta_rad, latch.attitude.theta_rad) << i;
+    EXPECT_EQ(o.attitude.psi_rad, latch.attitude.psi_rad) << i;
+    EXPECT_LT(angle(o.a_dp_fps2, latch.a_dp_fps2), 1e-12) << i;
+    if (i > first_frozen) {
+      EXPECT_NEAR(passes[i - 1].t_go_s - o.t_go_s, 1.0, 0.2) << i;
+    }
+  }
+  EXPECT_LT(passes.back().t_go_s, 1.0);
 }
 
 }  // namespace
