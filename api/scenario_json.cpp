@@ -70,6 +70,7 @@ json abort_to_json(const AbortConfig& a) {
         {"lat_deg", a.site_lat_rad * kRadToDeg},
         {"lon_deg", a.site_lon_rad * kRadToDeg}}},
       {"open_loop_s", a.open_loop_s},
+      {"open_loop_propellant_fraction", a.open_loop_propellant_fraction},
       {"max_radial_fraction", a.max_radial_fraction},
       {"vc_rate_deg_s", a.vc_rate_rad_s * kRadToDeg},
       {"roll_deg", a.roll_rad * kRadToDeg},
@@ -115,6 +116,11 @@ void read_abort(JsonReader& r, AbortConfig& a) {
   a.open_loop_s = r.number_or("open_loop_s", a.open_loop_s);
   check(r, "open_loop_s", a.open_loop_s >= 0 && a.open_loop_s <= 600, a.open_loop_s,
         "must be between 0 and 600");
+  a.open_loop_propellant_fraction =
+      r.number_or("open_loop_propellant_fraction", a.open_loop_propellant_fraction);
+  check(r, "open_loop_propellant_fraction",
+        a.open_loop_propellant_fraction >= 0 && a.open_loop_propellant_fraction <= 1,
+        a.open_loop_propellant_fraction, "must be in [0, 1] (0: TTDI only)");
   const double vc = r.number_or("vc_rate_deg_s", a.vc_rate_rad_s * kRadToDeg);
   check(r, "vc_rate_deg_s", vc > 0 && vc <= 90, vc, "must be in (0, 90]");
   a.vc_rate_rad_s = vc * kDegToRad;
@@ -215,13 +221,15 @@ json builtin_scenario(const std::string& name) {
     LaunchScenario s = nominal();
     s.name = name;
     s.abort.enabled = true;
-    s.abort.time_s = 150.0;
+    s.abort.time_s = 110.0;
     s.abort.mode = AbortMode::kLaunchSite;
     s.abort.roll_rad = kPi;  // heads-up pitch-around: the orbiter rolls to 180 deg
-    // Found by a scan (docs/aborts.md): TTDI 15 s and the closed-loop radial command limited to
-    // half the thrust acceleration, so the pitch-around reverses the downrange velocity instead
-    // of spending the thrust on the altitude error above R_D.
-    s.abort.open_loop_s = 15.0;
+    // Found by a scan (docs/aborts.md): the weighted open loop until the closed loop's velocity
+    // to be gained is a quarter of what the propellant gives (the rest goes to the VC
+    // pitch-around and the loft), so the burn ends at depletion near the target as the seed
+    // intends; the closed-loop radial command limited to half the thrust acceleration.
+    s.abort.open_loop_s = 5.0;
+    s.abort.open_loop_propellant_fraction = 0.25;
     s.abort.max_radial_fraction = 0.5;
     return scenario_to_json(s, "");
   }

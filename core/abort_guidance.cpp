@@ -177,7 +177,12 @@ AbortGuidanceOutput AbortGuidance::update(const AbortGuidanceInput& in) {
   t_go_initialised_ = true;
   v_bo_ = tg.v_bo_fps;
 
-  const bool open_loop = in.time_s - config_.abort_time_s < config_.open_loop_s;
+  out.propellant_matched =
+      out.tdvg_fps.norm() >= config_.open_loop_propellant_fraction * in.propellant_dv_fps;
+  bool open_loop = in.time_s - config_.abort_time_s < config_.open_loop_s;
+  if (!open_loop && config_.open_loop_propellant_fraction > 0.0 && !closed_loop_started_)
+    open_loop = !out.propellant_matched;
+  if (!open_loop) closed_loop_started_ = true;
   if (!open_loop && config_.freeze_short_tgo_steering && have_output_ &&
       last_.mode == AbortGuidanceMode::kClosedLoop &&
       (frozen_ || t_go < config_.closed_loop_short_tgo_s)) {

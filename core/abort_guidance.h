@@ -23,8 +23,13 @@ const char* to_string(AbortGuidanceMode mode);
 
 struct AbortGuidanceConfig {
   TargetingConfig targeting;
-  double abort_time_s = 0;        // ABTT: time since launch the abort was commanded
-  double open_loop_s = 0;         // TTDI: weighted open loop this long after the abort
+  double abort_time_s = 0;  // ABTT: time since launch the abort was commanded
+  double open_loop_s = 0;   // TTDI: weighted open loop this long after the abort
+  // 5.9.1 "until the orbiter can reach abort targeted terminal conditions coincident with
+  // propellant depletion": > 0 keeps the open loop (at least open_loop_s) until the closed loop's
+  // velocity to be gained |V_GG| reaches this fraction of the velocity the remaining propellant
+  // gives (1: the ideal match; less leaves the steering losses of the closed loop). 0: TTDI only.
+  double open_loop_propellant_fraction = 0;
   bool vc_enabled = false;        // Figure 19 VC rotation (return to launch site)
   double vc_rate_rad_s = 0;       // theta_m (GOTM) per second
   bool vc_via_platform_x = true;  // 5.9.1: X_P substituted for A_DP at first (pitch through up)
@@ -56,6 +61,7 @@ struct AbortGuidanceInput {
   double thrust_accel_fps2 = 0;     // EATT: unlimited thrust acceleration (0: engines off)
   double accel_limit_fps2 = 0;      // A_L (AALLM, orbiter 3 g); <= 0 or inf: none
   double exhaust_velocity_fps = 0;  // GEGVEL
+  double propellant_dv_fps = 0;     // V_e ln(m / (m - m_propellant)): what the burn can still give
   // Direction of the present thrust acceleration (or body X), platform: the VC rotation's A_T on
   // its first pass. Zero: body X of `attitude` is used.
   Eigen::Vector3d thrust_direction_p = Eigen::Vector3d::Zero();
@@ -77,6 +83,7 @@ struct AbortGuidanceOutput {
   double g_eff_fps2 = 0;              // signed radial effective gravity now
   double g_av_fps = 0;                // gravity velocity loss over T_GO, 1/2 (g_eff + g_fin) T_GO
   double k1 = 0, k2 = 0;              // open-loop gains used (0 in closed loop)
+  bool propellant_matched = false;    // |V_GG| >= fraction x propellant dV: open loop may end
   bool short_tgo = false;             // equation 12 used (or the steering held below it)
   bool steering_frozen = false;       // short T_GO: the latched thrust direction flown
   bool acceleration_limited = false;  // R-dd^2 + Y-dd^2 > A_T^2: scaled, Z-dd = 0
@@ -111,6 +118,7 @@ class AbortGuidance {
   bool t_go_initialised_ = false;
   double v_bo_ = 0;
   // Short-T_GO steering hold: latched A_DP (platform) and attitude.
+  bool closed_loop_started_ = false;  // once closed, the loop stays closed
   bool frozen_ = false;
   Eigen::Vector3d frozen_a_dp_ = Eigen::Vector3d::Zero();
   EulerAngles frozen_attitude_;

@@ -25,12 +25,13 @@ struct AbortConfig {
   double time_s = 150.0;  // ABTT
   AbortMode mode = AbortMode::kLaunchSite;
   std::string site_name = "KSC Shuttle Landing Facility";
-  double site_lat_rad = 28.615 * kDegToRad;   // TLAT
-  double site_lon_rad = -80.695 * kDegToRad;  // TLONG
-  double open_loop_s = 20.0;                  // TTDI: weighted open-loop guidance after the abort
-  double max_radial_fraction = 1.0;           // closed-loop radial command limit, fraction of A_T
-  double vc_rate_rad_s = 2.5 * kDegToRad;     // theta_m: VC turn rate, inside the autopilot 3 deg/s
-  double roll_rad = 0.0;                      // commanded Euler roll, 0 or pi
+  double site_lat_rad = 28.615 * kDegToRad;    // TLAT
+  double site_lon_rad = -80.695 * kDegToRad;   // TLONG
+  double open_loop_s = 20.0;                   // TTDI: weighted open-loop guidance after the abort
+  double open_loop_propellant_fraction = 0.0;  // > 0: ... then until |V_GG| = this x propellant dV
+  double max_radial_fraction = 1.0;            // closed-loop radial command limit, fraction of A_T
+  double vc_rate_rad_s = 2.5 * kDegToRad;  // theta_m: VC turn rate, inside the autopilot 3 deg/s
+  double roll_rad = 0.0;                   // commanded Euler roll, 0 or pi
   double intermediate_altitude_ft = 200000.0;  // TARGET: R_D = |R_LS| + this (5.9.2)
   double terminal_velocity_fps = 2000.0;       // V_PB of the terminal energy state
   double terminal_altitude_ft = 100000.0;      // H_PB

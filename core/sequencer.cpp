@@ -676,6 +676,7 @@ struct Simulation::Impl {
     c.targeting.target_altitude_ft = a.intermediate_altitude_ft;
     c.abort_time_s = t;
     c.open_loop_s = a.open_loop_s;
+    c.open_loop_propellant_fraction = a.open_loop_propellant_fraction;
     c.max_radial_fraction = a.max_radial_fraction;
     c.vc_enabled = a.mode == AbortMode::kLaunchSite;
     c.vc_rate_rad_s = a.vc_rate_rad_s;
@@ -720,6 +721,8 @@ struct Simulation::Impl {
     ai.thrust_accel_fps2 = burning ? unlimited_thrust_accel_fps2 : 0.0;
     ai.accel_limit_fps2 = cfg->acceleration_limit_g * kG0Fps2;
     ai.exhaust_velocity_fps = cfg->engines.exhaust_velocity_fps();
+    ai.propellant_dv_fps =
+        ai.exhaust_velocity_fps * std::log(mass_slug / std::max(mass_slug - propellant_slug, 1e-9));
     ai.attitude = s.euler;
     ai.cg_ft = env.mass.cg_ft;
     ai.z_cf_ft = z_cf_ft;

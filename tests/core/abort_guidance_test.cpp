@@ -355,5 +355,37 @@ TEST(AbortGuidance, ShortTimeToGoHoldsTheLastSteeringAndCountsDownToCutoff) {
   EXPECT_LT(passes.back().t_go_s, 1.0);
 }
 
+TEST(AbortGuidance, OpenLoopUntilThePropellantMatchesTheVelocityToBeGained) {
+  // 5.9.1: the weighted open loop "until the orbiter can reach abort targeted terminal
+  // conditions coincident with propellant depletion". With a fraction f the open loop outlasts
+  // TTDI while |V_GG| < f x the propellant's dV, then closes for good.
+  AbortGuidanceConfig c = config_for(22, 300);
+  c.open_loop_s = 2;
+  c.open_loop_propellant_fraction = 0.5;
+  AbortGuidance g(c);
+  AbortGuidanceInput in = state(310, 150000, 1.5e6, -300, 9000);
+  in.thrust_accel_fps2 = 60;
+  in.propellant_dv_fps = 1e6;  // plenty: |V_GG| is far below half of it
+  AbortGuidanceOutput o = g.update(in);
+  EXPECT_EQ(o.mode, AbortGuidanceMode::kOpenLoop);
+  EXPECT_FALSE(o.propellant_matched);
+  const double v_gg = o.tdvg_fps.norm();
+  in.time_s += 1;
+  in.propellant_dv_fps = 1.9 * v_gg;  // f x dV = 0.95 |V_GG|: matched
+  o = g.update(in);
+  EXPECT_TRUE(o.propellant_matched);
+  EXPECT_EQ(o.mode, AbortGuidanceMode::kClosedLoop);
+  in.time_s += 1;
+  in.propellant_dv_fps = 1e6;  // the loop stays closed once closed
+  o = g.update(in);
+  EXPECT_FALSE(o.propellant_matched);
+  EXPECT_EQ(o.mode, AbortGuidanceMode::kClosedLoop);
+  // Fraction 0: TTDI alone decides.
+  c.open_loop_propellant_fraction = 0;
+  AbortGuidance fixed(c);
+  in.time_s = 310;
+  EXPECT_EQ(fixed.update(in).mode, AbortGuidanceMode::kClosedLoop);
+}
+
 }  // namespace
 }  // namespace lass
