@@ -1,9 +1,10 @@
 #include "api/sweep.h"
 
-#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <memory>
+#include <mutex>
 #include <thread>
 
 #include "api/errors.h"
@@ -61,13 +62,37 @@ SweepResult run_sweep(const LoadedScenario& base, double from_s, double to_s, do
   SweepResult out;
   out.rows.resize(times.size());
   if (jobs == 0) jobs = std::max(1u, std::thread::hardware_concurrency());
-  std::atomic<std::size_t> next{0};
+
+  // Every case flies the same launch up to its abort time. That shared flight (the abort block
+  // with no abort time) is flown once, advanced under `mutex` in case order (the times
+  // increase), and each case is forked from it at the last major-cycle boundary that is at least
+  // one guidance interval (plus 1 us) before its abort time: before the abort can be commanded,
+  // whatever the cycle it falls in, so the fork ends exactly as the case flown from liftoff
+  // (Simulation::fork). A case that cannot be forked that way (abort within the first cycle)
+  // is flown from liftoff.
+  LaunchScenario shared_sc = base.scenario;
+  shared_sc.abort.enabled = true;
+  shared_sc.abort.time_s = std::numeric_limits<double>::infinity();
+  Simulation shared(base.vehicle, shared_sc);
+  const double lead_s = base.scenario.guidance_interval_s + 1e-6;
+  std::mutex mutex;
+  std::size_t next = 0;
   auto work = [&] {
-    for (std::size_t i = next++; i < times.size(); i = next++) {
+    for (;;) {
+      std::size_t i;
+      std::unique_ptr<Simulation> sim;
       LaunchScenario sc = base.scenario;
-      sc.abort.enabled = true;
-      sc.abort.time_s = times[i];
-      out.rows[i] = sweep_row(times[i], simulate(base.vehicle, sc));
+      {
+        const std::lock_guard<std::mutex> lock(mutex);
+        if (next >= times.size()) return;
+        i = next++;
+        sc.abort.enabled = true;
+        sc.abort.time_s = times[i];
+        while (!shared.done() && shared.time_s() + lead_s < times[i]) shared.step_major();
+        if (shared.time_s() > 0 && shared.time_s() + 1e-6 < times[i] && !shared.abort_commanded())
+          sim = shared.fork(sc.abort);
+      }
+      out.rows[i] = sweep_row(times[i], sim ? sim->run() : simulate(base.vehicle, sc));
     }
   };
   std::vector<std::thread> pool;

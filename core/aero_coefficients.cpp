@@ -14,10 +14,12 @@ constexpr double kMinAirspeedForRatesFps = 1.0;
 
 // One coefficient at (alpha, Mach); Mach held at the table's end columns whatever extrapolation
 // the table was built with (COEF's scale factor SF is taken between bracketing Mach entries).
-double lookup(const Table2D& t, double alpha_deg, double mach) {
+// The coefficients of one configuration share their break points, so the segments found for
+// the first table (`hint`) serve the others without a search.
+double lookup(const Table2D& t, double alpha_deg, double mach, Table2D::Hint& hint) {
   if (t.values().empty()) return 0.0;  // coefficient not supplied
   const auto& m = t.cols();
-  return t(alpha_deg, std::clamp(mach, m.front(), m.back()));
+  return t(alpha_deg, std::clamp(mach, m.front(), m.back()), hint);
 }
 
 }  // namespace
@@ -42,17 +44,18 @@ AeroCoefficients aero_coefficients(const AeroTables& tables, double alpha_deg, d
   // AlphaRule::kLinear (COEF): alpha as is; the loader builds the rows with linear extrapolation,
   // the seed's "linear function of alpha about the trim value" (item 15).
   c.lookup_alpha_deg = a;
-  c.cx = lookup(tables.cx, a, mach);
-  c.cz = lookup(tables.cz, a, mach);
-  c.cm = lookup(tables.cm, a, mach);
-  c.cy_beta = lookup(tables.cy_beta, a, mach);
-  c.cl_beta = lookup(tables.cl_beta, a, mach);
-  c.cn_beta = lookup(tables.cn_beta, a, mach);
-  c.clp = lookup(tables.clp, a, mach);
-  c.clr = lookup(tables.clr, a, mach);
-  c.cnp = lookup(tables.cnp, a, mach);
-  c.cnr = lookup(tables.cnr, a, mach);
-  c.cmq = lookup(tables.cmq, a, mach);
+  Table2D::Hint h;
+  c.cx = lookup(tables.cx, a, mach, h);
+  c.cz = lookup(tables.cz, a, mach, h);
+  c.cm = lookup(tables.cm, a, mach, h);
+  c.cy_beta = lookup(tables.cy_beta, a, mach, h);
+  c.cl_beta = lookup(tables.cl_beta, a, mach, h);
+  c.cn_beta = lookup(tables.cn_beta, a, mach, h);
+  c.clp = lookup(tables.clp, a, mach, h);
+  c.clr = lookup(tables.clr, a, mach, h);
+  c.cnp = lookup(tables.cnp, a, mach, h);
+  c.cnr = lookup(tables.cnr, a, mach, h);
+  c.cmq = lookup(tables.cmq, a, mach, h);
 
   // Lateral coefficients are linear in beta (items 13, 15): any |beta| extends linearly.
   c.cy = c.cy_beta * beta_deg;

@@ -43,6 +43,21 @@ RigidBodyDerivative rigid_body_derivative(const RigidBodyState& s, const BodyLoa
   return derivative(s, loads, mass_slug, inertia, gravity);
 }
 
+// The expressions of derivative() term for term, EB supplied (identical results).
+RigidBodyDerivative rigid_body_derivative(const RigidBodyState& s, const BodyLoads& loads,
+                                          double mass_slug, const MassPoint& inertia,
+                                          const GravityField& gravity, const Eigen::Matrix3d& eb,
+                                          bool with_euler_rates) {
+  RigidBodyDerivative d;
+  d.velocity_fps = s.velocity_fps;
+  d.specific_force_fps2 = eb * loads.force_lbf / mass_slug;
+  d.gravity_fps2 = gravity.at(s.position_ft);
+  d.body_rate_dot_rad_s2 =
+      body_angular_acceleration(s.body_rates_rad_s, loads.moment_ftlbf, inertia);
+  if (with_euler_rates) d.euler_rates = euler_rates(s.euler, s.body_rates_rad_s);
+  return d;
+}
+
 void SeedIntegrator::step(RigidBodyState& s, const RigidBodyDerivative& d, double dt) {
   if (!primed_) {  // first step: the past equals the present
     euler_rates_past_ = d.euler_rates;

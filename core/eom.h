@@ -60,6 +60,15 @@ RigidBodyDerivative rigid_body_derivative(const RigidBodyState& s, const BodyLoa
                                           double mass_slug, const MassPoint& inertia,
                                           const GravityField& gravity);
 
+// The same derivative for a caller that already holds EB = body_to_platform(s.euler) (the
+// sequencer builds C_bp for AERO at this very state). Without `with_euler_rates` the Euler-angle
+// rates are left zero: SeedIntegrator::step reads them only before it is primed.
+RigidBodyDerivative rigid_body_derivative(const RigidBodyState& s, const BodyLoads& loads,
+                                          double mass_slug, const MassPoint& inertia,
+                                          const GravityField& gravity,
+                                          const Eigen::Matrix3d& body_to_platform,
+                                          bool with_euler_rates);
+
 enum class Integrator { kSeed, kRk4 };
 
 // The seed's multi-step scheme keeps the "past" values between steps.
@@ -68,6 +77,8 @@ class SeedIntegrator {
   // Advances `s` by dt from its derivative `d` at the start of the step.
   void step(RigidBodyState& s, const RigidBodyDerivative& d, double dt);
   void reset() { primed_ = false; }
+  // Whether the past values are set, i.e. step() no longer reads d.euler_rates.
+  bool primed() const { return primed_; }
 
  private:
   bool primed_ = false;

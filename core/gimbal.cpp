@@ -73,12 +73,20 @@ GimbalSolution solve_gimbals(const EngineSet& engines, std::span<const double> t
   if (!(total > 0)) return out;
 
   const double mx = moment_ftlbf.x(), my = moment_ftlbf.y(), mz = moment_ftlbf.z();
+  // The roll sums of 5.7.3.4.3 below do not depend on the angles: formed once, not per sweep.
+  // Y1 = sum_{s != 0} T y', Y0 = sum_{s = 0} T y', Ys = sum T s y' (see the roll step).
+  double y1 = 0, y0 = 0, ys = 0;
+  for (int i = 0; i < n; ++i) {
+    const Arm& e = arm[static_cast<std::size_t>(i)];
+    (e.s != 0 ? y1 : y0) += e.t * e.y;
+    ys += e.t * e.s * e.y;
+  }
   double bp = 0, by = 0, br = 0;
+  double cy = std::cos(by);  // cos bY of the latest yaw angle, carried from sweep to sweep
   const int sweeps = std::max(1, options.iterations);
   for (int k = 0; k < sweeps; ++k) {
     out.moment_unreachable = {};
     const double bp_old = bp, by_old = by, br_old = br;
-    const double cy = std::cos(by);
     // 5.7.3.4.1 pitch: M_Y = cos bY [A cos bP - B sin bP]. With the roll differential s_i bR in
     // each engine's angle, A = sum T (z' cos(s bR) - d sin(s bR)), B = sum T (z' sin(s bR) +
     // d cos(s bR)); with bR = 0 these are the seed's A = sum T_i (Z_i - Z_cg), B = sum T_i X_cg.
@@ -99,7 +107,8 @@ GimbalSolution solve_gimbals(const EngineSet& engines, std::span<const double> t
     // 5.7.3.4.2 yaw: M_Z = -[sum T d] sin bY - [sum T y' cos bPT] cos bY. The OCR prints
     // sum M_Z = F_TX (Y_i - Y_cg) + F_TY X_cg, the negative of r x F for these force signs
     // (its bY is positive for a nose-left force); the consistent form is solved here.
-    const double cos_pt[3] = {std::cos(bp - br), std::cos(bp), std::cos(bp + br)};  // s = -1, 0, 1
+    const double cp = std::cos(bp), sp = std::sin(bp);
+    const double cos_pt[3] = {std::cos(bp - br), cp, std::cos(bp + br)};  // s = -1, 0, 1
     double ay = 0;
     for (int i = 0; i < n; ++i) {
       const Arm& e = arm[static_cast<std::size_t>(i)];
@@ -112,15 +121,10 @@ GimbalSolution solve_gimbals(const EngineSet& engines, std::span<const double> t
     // sum T y' sin(bP + s bR) = sin bP (cos bR Y1 + Y0) + cos bP sin bR Ys with
     // Y1 = sum_{s != 0} T y', Y0 = sum_{s = 0} T y', Ys = sum T s y' (= sum T |y'| for
     // Y_CG = 0, the seed's denominator F_Ti |Y_i - Y_cg|).
-    const double cy2 = std::cos(by), sy2 = std::sin(by);
-    double y1 = 0, y0 = 0, ys = 0;
-    for (int i = 0; i < n; ++i) {
-      const Arm& e = arm[static_cast<std::size_t>(i)];
-      (e.s != 0 ? y1 : y0) += e.t * e.y;
-      ys += e.t * e.s * e.y;
-    }
-    const double target = -(mx + sy2 * sum_z) / cy2 - std::sin(bp) * y0;
-    br = solve_sin_cos(std::cos(bp) * ys, std::sin(bp) * y1, target, out.moment_unreachable[0]);
+    cy = std::cos(by);
+    const double sy = std::sin(by);
+    const double target = -(mx + sy * sum_z) / cy - sp * y0;
+    br = solve_sin_cos(cp * ys, sp * y1, target, out.moment_unreachable[0]);
     const double change =
         std::max({std::abs(bp - bp_old), std::abs(by - by_old), std::abs(br - br_old)});
     if (change <= options.tolerance_rad) break;

@@ -13,14 +13,31 @@ namespace {
 //   X = (X(K-1) [WT(K) - EWT] - X(K) [WT(K-1) - EWT]) / (WT(K) - WT(K-1)).
 // The OCR of 5.6 drops the closing parenthesis after "X(K-1"; the consistent form is the one
 // above, which returns X(K-1) at WT(K-1) and X(K) at WT(K). Outside the table the end segment is
-// used (the same expression then extends it linearly).
-double fat(const Table1D& table, double ewt) {
-  const std::vector<double>& wt = table.x();
+// used (the same expression then extends it linearly). All seven columns share the mass break
+// points (the constructor gives each the same vector), so the segment and the three differences
+// are formed once per lookup.
+struct FatSegment {
+  std::size_t k = 0;    // WT(K) is wt[k]; 0 when the table has a single break point
+  double to_upper = 0;  // WT(K) - EWT
+  double to_lower = 0;  // WT(K-1) - EWT
+  double width = 0;     // WT(K) - WT(K-1)
+};
+
+FatSegment fat_segment(const std::vector<double>& wt, double ewt) {
+  FatSegment g;
+  if (wt.size() < 2) return g;
+  g.k = segment_index(wt, ewt) + 1;
+  g.to_upper = wt[g.k] - ewt;
+  g.to_lower = wt[g.k - 1] - ewt;
+  g.width = wt[g.k] - wt[g.k - 1];
+  return g;
+}
+
+double fat(const Table1D& table, const FatSegment& g) {
   const std::vector<double>& x = table.y();
-  if (wt.empty()) return 0.0;  // default-constructed MassProperties: no data
-  if (wt.size() == 1) return x[0];
-  const std::size_t k = segment_index(wt, ewt) + 1;
-  return (x[k - 1] * (wt[k] - ewt) - x[k] * (wt[k - 1] - ewt)) / (wt[k] - wt[k - 1]);
+  if (x.empty()) return 0.0;  // default-constructed MassProperties: no data
+  if (x.size() == 1) return x[0];
+  return (x[g.k - 1] * g.to_upper - x[g.k] * g.to_lower) / g.width;
 }
 
 Table1D column(const std::vector<double>& mass, std::vector<double> values, const char* name) {
@@ -46,11 +63,12 @@ MassProperties::MassProperties(std::vector<double> mass_slug, std::vector<double
 
 MassPoint MassProperties::at(double mass_slug) const {
   MassPoint p;
-  p.cg_ft = Eigen::Vector3d(fat(xcg_, mass_slug), fat(ycg_, mass_slug), fat(zcg_, mass_slug));
-  p.ixx = fat(ixx_, mass_slug);
-  p.iyy = fat(iyy_, mass_slug);
-  p.izz = fat(izz_, mass_slug);
-  p.ixz = fat(ixz_, mass_slug);
+  const FatSegment g = fat_segment(xcg_.x(), mass_slug);
+  p.cg_ft = Eigen::Vector3d(fat(xcg_, g), fat(ycg_, g), fat(zcg_, g));
+  p.ixx = fat(ixx_, g);
+  p.iyy = fat(iyy_, g);
+  p.izz = fat(izz_, g);
+  p.ixz = fat(ixz_, g);
   return p;
 }
 

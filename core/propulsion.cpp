@@ -73,8 +73,11 @@ ThrustSum total_thrust(const EngineSet& engines, double pressure_psf, const Eige
     double pitch = NAN, yaw = NAN;
     Eigen::Vector3d unit;
   } cache[2];
+  // Without engine factors every engine gives thrust_per_engine_lbf (x * 1.0 == x exactly).
+  const bool all_running = command.engine_factor.empty();
   for (std::size_t i = 0; i < n; ++i) {
-    const double t = sum.thrust_per_engine_lbf * entry(command.engine_factor, i, 1.0);
+    const double t = all_running ? sum.thrust_per_engine_lbf
+                                 : sum.thrust_per_engine_lbf * entry(command.engine_factor, i, 1.0);
     const double bp = entry(command.pitch_gimbal_rad, i, 0.0),
                  by = entry(command.yaw_gimbal_rad, i, 0.0);
     Cached* c = cache[0].pitch == bp && cache[0].yaw == by   ? &cache[0]

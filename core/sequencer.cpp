@@ -2,7 +2,10 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
+#include <utility>
 
 #include "core/abort_guidance.h"
 #include "core/aero.h"
@@ -65,7 +68,17 @@ struct Environment {
   AtmosphereSample atmosphere;
   AeroOutput aero;
   MassPoint mass;
+  // EB = C_bp^T at `euler`, the attitude this environment was evaluated at (AERO's C_bp, reused
+  // by EOM at the same state instead of being rebuilt).
+  EulerAngles euler;
+  Eigen::Matrix3d body_to_platform = Eigen::Matrix3d::Identity();
 };
+
+bool same_bits(const EulerAngles& a, const EulerAngles& b) {
+  auto bits = [](double v) { return std::bit_cast<std::uint64_t>(v); };
+  return bits(a.theta_rad) == bits(b.theta_rad) && bits(a.psi_rad) == bits(b.psi_rad) &&
+         bits(a.phi_rad) == bits(b.phi_rad);
+}
 
 }  // namespace
 
@@ -204,6 +217,8 @@ struct Simulation::Impl {
     ai.body_rates_rad_s = x.body_rates_rad_s;
     ai.altitude_ft = en.altitude_ft;
     en.aero = aero(ai, en.atmosphere, cfg->aero, en.mass);
+    en.euler = x.euler;
+    en.body_to_platform = ai.body_from_platform.transpose();
     return en;
   }
 
@@ -226,7 +241,14 @@ struct Simulation::Impl {
       return l;
     };
     if (sc.integrator == Integrator::kSeed) {
-      integ.step(x, rigid_body_derivative(x, loads_at(en), mass_slug, en.mass, gravity), dt);
+      // EB from the environment when it was evaluated at this attitude (always, in practice);
+      // the Euler rates of the derivative only for the integrator's first step.
+      const RigidBodyDerivative d =
+          same_bits(x.euler, en.euler)
+              ? rigid_body_derivative(x, loads_at(en), mass_slug, en.mass, gravity,
+                                      en.body_to_platform, !integ.primed())
+              : rigid_body_derivative(x, loads_at(en), mass_slug, en.mass, gravity);
+      integ.step(x, d, dt);
     } else {
       rk4_step(x, dt, mass_slug, en.mass, gravity,
                [&](const RigidBodyState& trial) { return loads_at(environment(trial)); });
@@ -241,6 +263,7 @@ struct Simulation::Impl {
     double mdot = 0;
     throttle = 0;
     unlimited_thrust_accel_fps2 = 0;
+    insertion_full_valid_ = false;
     if (engines_on) {
       const ThrustSum u = unlimited_thrust(env);
       unlimited_thrust_accel_fps2 = u.thrust_total_lbf / mass_slug;
@@ -270,6 +293,7 @@ struct Simulation::Impl {
           engines_off_after_step_ = true;
         }
       }
+      throttle_fraction_ = fraction;  // keep just before the scaling below
       thrust.force_lbf *= fraction;
       thrust.moment_ftlbf *= fraction;
       mdot *= fraction;
@@ -280,7 +304,13 @@ struct Simulation::Impl {
     }
     thrust_accel_fps2 = thrust.force_lbf.norm() / mass_slug;
     accel_g = (thrust.force_lbf + env.aero.force_body_lbf).norm() / mass_slug / kG0Fps2;
-    integrate(s, seed, thrust, env, dt);
+    if (insertion_full_valid_ && throttle_fraction_ == 1.0) {
+      // insertion_fraction already flew this very step at full thrust (thrust scaled by 1).
+      s = insertion_full_;
+      seed = insertion_full_seed_;
+    } else {
+      integrate(s, seed, thrust, env, dt);
+    }
     mass_slug -= mdot * dt;
     propellant_slug = std::max(0.0, propellant_slug - mdot * dt);
     t = std::round((t + dt) * 1e9) / 1e9;  // keep minor-cycle times exact multiples
@@ -290,9 +320,14 @@ struct Simulation::Impl {
   // Fraction of this step's thrust that brings |V| to the insertion target (1: not yet).
   double insertion_fraction(const BodyLoads& thrust, double dt) {
     const double target = init.targets.target_velocity_fps;
-    RigidBodyState full = s, coast = s;
-    SeedIntegrator i1 = seed, i2 = seed;
+    RigidBodyState& full = insertion_full_;
+    SeedIntegrator& i1 = insertion_full_seed_;
+    full = s;
+    i1 = seed;
+    RigidBodyState coast = s;
+    SeedIntegrator i2 = seed;
     integrate(full, i1, thrust, env, dt);
+    insertion_full_valid_ = true;
     if (full.velocity_fps.norm() < target) return 1.0;
     BodyLoads none;
     none.moment_ftlbf = thrust.moment_ftlbf;
@@ -360,11 +395,13 @@ struct Simulation::Impl {
   void run_autopilot(int pass) {
     env = environment(s);
     env_current_ = true;
-    const ThrustSum u = engines_on ? unlimited_thrust(env) : ThrustSum{};
+    // ATENG at this pressure: total_thrust's thrust_per_engine_lbf at EPT = 1 (x * 1.0 == x),
+    // without summing the engines' forces and moments, which are not needed here.
+    const double per_engine_lbf =
+        engines_on ? engine_thrust_lbf(cfg->engines, env.atmosphere.pressure_psf) : 0.0;
     std::array<double, kMaxEngines> per_engine{};
     const int n = cfg->engines.count();
-    for (int i = 0; i < n; ++i)
-      per_engine[static_cast<std::size_t>(i)] = u.thrust_per_engine_lbf * throttle;
+    for (int i = 0; i < n; ++i) per_engine[static_cast<std::size_t>(i)] = per_engine_lbf * throttle;
     AutopilotInput in;
     in.pass = pass;
     in.time_s = t;
@@ -783,6 +820,12 @@ struct Simulation::Impl {
   bool engines_off_after_step_ = false;
   bool insertion_pending_ = false;
   double cutoff_fraction_ = 1.0;
+  // insertion_fraction's full-thrust step of this minor cycle, taken as the step itself when the
+  // thrust is not cut (fraction 1): the same integration, not flown twice.
+  RigidBodyState insertion_full_;
+  SeedIntegrator insertion_full_seed_;
+  bool insertion_full_valid_ = false;
+  double throttle_fraction_ = 1.0;  // this minor cycle's cut-off fraction of the thrust
 };
 
 Simulation::Simulation(const Vehicle& vehicle, const LaunchScenario& scenario)
@@ -792,7 +835,22 @@ Simulation::Simulation(const Vehicle& vehicle, const LaunchScenario& scenario)
   impl_->initialise();
 }
 
+Simulation::Simulation(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {
+  impl_->on_sample = &on_sample;
+  impl_->on_event = &on_event;
+}
+
 Simulation::~Simulation() = default;
+
+std::unique_ptr<Simulation> Simulation::fork(const AbortConfig& abort) const {
+  auto copy = std::make_unique<Impl>(*impl_);
+  copy->sc.abort = abort;
+  return std::unique_ptr<Simulation>(new Simulation(std::move(copy)));
+}
+
+bool Simulation::abort_commanded() const {
+  return impl_->abort_commanded;
+}
 
 bool Simulation::done() const {
   return impl_->finished;

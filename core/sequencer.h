@@ -34,8 +34,17 @@ class Simulation {
   const SimulationResult& result() const;
   SimulationResult run();  // to the end
 
+  // A copy of this run at its present state that flies on with `abort` as the scenario's abort
+  // block (callbacks are not copied). Until its abort time a run does not read the abort block,
+  // so forked before abort.time_s, and before any abort is commanded, the copy ends exactly as
+  // a run of the scenario with that block flown from liftoff: an abort sweep flies the shared
+  // part once (api/sweep.cpp).
+  std::unique_ptr<Simulation> fork(const AbortConfig& abort) const;
+  bool abort_commanded() const;
+
  private:
   struct Impl;
+  explicit Simulation(std::unique_ptr<Impl> impl);
   std::unique_ptr<Impl> impl_;
 };
 

@@ -59,9 +59,11 @@ Table2D Table2D::constant(double value) {
 }
 
 double Table2D::operator()(double row, double col) const {
+  return at_segments(segment_index(rows_, row), segment_index(cols_, col), row, col);
+}
+
+double Table2D::at_segments(std::size_t i, std::size_t j, double row, double col) const {
   const std::size_t nc = cols_.size();
-  const std::size_t i = segment_index(rows_, row);
-  const std::size_t j = segment_index(cols_, col);
   const double fr = fraction(rows_, i, row, row_ex_);
   const double fc = fraction(cols_, j, col, col_ex_);
   const std::size_t i1 = rows_.size() > 1 ? i + 1 : i;

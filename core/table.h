@@ -19,6 +19,19 @@ enum class Extrapolation {
 
 // Index i of the segment [x[i], x[i+1]] used for `value` (end segments outside the range).
 std::size_t segment_index(std::span<const double> breaks, double value);
+// The same index, tried first on the remembered segment `hint` and searched only when `value`
+// lies outside it; `hint` is then updated. Successive steps of a run and tables on the same
+// break points (AERO's coefficients, FAT's columns) rarely search. Any hint gives the result of
+// segment_index: segment i is the one it returns exactly when breaks[i] <= value (not required
+// of the first segment, which takes everything below) and value < breaks[i + 1] (not required of
+// the last, which takes everything above); NaN fails both tests and is searched.
+inline std::size_t segment_index(std::span<const double> breaks, double value, std::size_t& hint) {
+  const std::size_t n = breaks.size(), i = hint;
+  if (n < 2) return hint = 0;
+  if (i + 2 <= n && (i == 0 || breaks[i] <= value) && (i + 2 == n || value < breaks[i + 1]))
+    return i;
+  return hint = segment_index(breaks, value);
+}
 
 // y(x) from one row of break points.
 class Table1D {
@@ -45,11 +58,30 @@ class Table2D {
   // A table of one value everywhere.
   static Table2D constant(double value);
   double operator()(double row, double col) const;
+  // Remembered row and column segments: one Hint may serve several tables on the same break
+  // points, or successive lookups of one table.
+  struct Hint {
+    std::size_t row = 0, col = 0;
+  };
+  // The same value as operator()(row, col), the segment searches starting from `hint`.
+  double operator()(double row, double col, Hint& hint) const {
+    if (values_.size() == 1) {
+      // A constant: at_segments(0, 0, ...) with both fractions 0, without the searches. The
+      // same operations give the same value (v + 0 * (v - v) treats NaN, inf and -0 alike).
+      const double v = values_[0];
+      const double lo = v + 0.0 * (v - v);
+      return lo + 0.0 * (lo - lo);
+    }
+    return at_segments(segment_index(rows_, row, hint.row), segment_index(cols_, col, hint.col),
+                       row, col);
+  }
   const std::vector<double>& rows() const { return rows_; }
   const std::vector<double>& cols() const { return cols_; }
   const std::vector<double>& values() const { return values_; }
 
  private:
+  double at_segments(std::size_t i, std::size_t j, double row, double col) const;
+
   std::vector<double> rows_, cols_, values_;
   Extrapolation row_ex_ = Extrapolation::kHold, col_ex_ = Extrapolation::kHold;
 };
