@@ -1,7 +1,9 @@
 // lass serve — the simulation service: HTTP/JSON API, worker pool, WebSocket telemetry and the
 // SQLite archive (docs/api.md).
+#include <cmath>
 #include <iostream>
 #include <memory>
+#include <string>
 
 #include "cli/commands.h"
 #include "server/server.h"
@@ -32,7 +34,28 @@ void add_serve_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--idle-timeout", opt->idle_timeout_s, "Seconds before an idle connection closes")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
+  // Hidden, for the fault-injection tests only (tests/server/test_faults.py): a worker throws
+  // from inside the simulation once a run reaches simulated time N s. Not in --help, not
+  // reachable over HTTP; the server says on stderr when it is armed.
+  cmd->add_option_function<std::string>(
+         "--inject-fault",
+         [opt](const std::string& spec) {
+           const std::string key = "worker-throw-at-t=";
+           std::size_t used = 0;
+           double t = -1;
+           try {
+             if (spec.rfind(key, 0) == 0) t = std::stod(spec.substr(key.size()), &used);
+           } catch (const std::exception&) {
+           }
+           if (t < 0 || !std::isfinite(t) || used == 0 || key.size() + used != spec.size())
+             throw CLI::ValidationError("--inject-fault", "expected worker-throw-at-t=SECONDS");
+           opt->faults.worker_throw_at_t_s = t;
+         })
+      ->group("");
   cmd->callback([opt, &exit_code] {
+    if (opt->faults.worker_throw_at_t_s >= 0)
+      std::cerr << "lass serve: fault injection armed: a worker throws at t = "
+                << opt->faults.worker_throw_at_t_s << " s of every run (tests only)\n";
     try {
       exit_code = server::serve(*opt, std::cout);
     } catch (const storage::StorageError& e) {

@@ -68,10 +68,17 @@ json parse_body(const std::string& body) {
   return json::parse(body, nullptr, false);
 }
 
+// Responses quote what the client sent (a decoded path segment, a query value), which may be any
+// bytes: invalid UTF-8 is written as U+FFFD instead of throwing, since json::dump's type_error
+// from inside handle()'s catch block used to end the server (GET /api/scenarios/%ff).
+std::string dump_for_client(const json& body) {
+  return body.dump(-1, ' ', false, json::error_handler_t::replace);
+}
+
 Response json_response(http::status status, const json& body) {
   Response res{status, 11};
   res.set(http::field::content_type, "application/json");
-  res.body() = body.dump();
+  res.body() = dump_for_client(body);
   return res;
 }
 
@@ -238,7 +245,7 @@ Response problem(http::status status, const std::string& title, const std::strin
   }
   Response res{status, 11};
   res.set(http::field::content_type, "application/problem+json");
-  res.body() = body.dump();
+  res.body() = dump_for_client(body);
   return res;
 }
 
@@ -299,6 +306,14 @@ Response Routes::handle(const Request& req) {
     res = route(req);
   } catch (const HttpError& e) {
     res = problem(e.status, e.title, e.detail, e.errors);
+  } catch (const storage::WriteFailed& e) {  // read-only, full disk: nothing was stored
+    res = problem(http::status::service_unavailable, "Archive unavailable",
+                  std::string(e.what()) + "; nothing was stored, retry later");
+    res.set(http::field::retry_after, "10");
+  } catch (const storage::StorageError&) {  // a read failed; no SQLite message leaves
+    res = problem(http::status::service_unavailable, "Archive unavailable",
+                  "the archive cannot be read; retry later");
+    res.set(http::field::retry_after, "10");
   } catch (const std::exception&) {
     // No internals (messages, paths) leave the server.
     res = problem(http::status::internal_server_error, "Internal server error",

@@ -31,6 +31,7 @@ struct ServerOptions {
   std::string web_root;           // static files of the dashboard
   std::size_t ws_max_lag = 4096;  // frames a WebSocket client may fall behind before 1013
   int idle_timeout_s = 30;
+  FaultInjection faults;  // tests only: the hidden --inject-fault option
 };
 
 // A problem+json response; `errors` is [{path, message}] for validation problems.

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <exception>
+#include <stdexcept>
 
 #include "api/result_json.h"
 #include "core/sequencer.h"
@@ -11,8 +12,9 @@ namespace lass::server {
 using nlohmann::json;
 using Clock = std::chrono::steady_clock;
 
-RunManager::RunManager(storage::Store& store, Hub& hub, int workers, std::size_t max_queue)
-    : store_(store), hub_(hub), max_queue_(max_queue) {
+RunManager::RunManager(storage::Store& store, Hub& hub, int workers, std::size_t max_queue,
+                       FaultInjection faults)
+    : store_(store), hub_(hub), max_queue_(max_queue), faults_(faults) {
   for (int i = 0; i < std::max(1, workers); ++i) threads_.emplace_back([this] { worker_loop(); });
 }
 
@@ -87,7 +89,11 @@ void RunManager::worker_loop() {
       queue_.pop_front();
     }
     ++running_;
-    execute(job);
+    try {
+      execute(job);
+    } catch (...) {  // whatever escapes a run ends that run, never the worker (nor the server)
+      finish(job.id, "failed", "", "internal error in the worker");
+    }
     --running_;
     std::lock_guard lock(mutex_);
     active_.erase(job.id);
@@ -111,6 +117,9 @@ void RunManager::execute(Job& job) {
     Simulation sim(sc.vehicle, sc.scenario);
     std::int64_t sample_seq = 0, event_seq = 0;
     sim.on_sample = [&](const Sample& s) {
+      if (faults_.worker_throw_at_t_s >= 0 && s.t_s >= faults_.worker_throw_at_t_s)
+        throw std::runtime_error("injected fault: worker-throw-at-t=" +
+                                 json(faults_.worker_throw_at_t_s).dump());
       json data = api::sample_to_json(s);
       store_.add_sample(id, sample_seq, s.t_s, data.dump());
       channel->append(make_sample_frame(sample_seq, std::move(data)));
@@ -133,6 +142,10 @@ void RunManager::execute(Job& job) {
                stopping_ ? "the server stopped during the run" : "cancelled during the run");
         return;
       }
+      if (auto lost = store_.run_write_failed(id)) {  // telemetry already lost: do not go on
+        finish(id, "failed", "", "the run's telemetry could not be stored: " + *lost);
+        return;
+      }
       sim.step_major();
       const double t = sim.time_s();
       store_.set_progress(id, t, std::min(1.0, t / max_t));
@@ -149,6 +162,8 @@ void RunManager::execute(Job& job) {
     finish(id, result.value("status", "completed"), result.dump(), "");
   } catch (const std::exception& e) {
     finish(id, "failed", "", std::string("simulation error: ") + e.what());
+  } catch (...) {
+    finish(id, "failed", "", "simulation error: an exception of unknown type");
   }
 }
 

@@ -22,6 +22,14 @@
 
 namespace lass::server {
 
+// Deliberate faults for the robustness tests (tests/server/test_faults.py), set only by the hidden
+// `lass serve --inject-fault` option, never through the HTTP API.
+struct FaultInjection {
+  // A worker throws from inside the simulation once a run's simulated time reaches this
+  // (negative: never): `--inject-fault worker-throw-at-t=SECONDS`.
+  double worker_throw_at_t_s = -1;
+};
+
 struct RunRequest {
   api::LoadedScenario scenario;
   double realtime_factor = 0;
@@ -30,11 +38,13 @@ struct RunRequest {
 
 class RunManager {
  public:
-  RunManager(storage::Store& store, Hub& hub, int workers, std::size_t max_queue);
+  RunManager(storage::Store& store, Hub& hub, int workers, std::size_t max_queue,
+             FaultInjection faults = {});
   ~RunManager();  // stop()
 
   enum class Cancel { kCancelled, kNotActive };
   // Stores a queued run and queues it; nullopt when the queue is full or the pool is stopping.
+  // Throws storage::WriteFailed when the archive cannot store it (nothing is queued then).
   std::optional<std::int64_t> submit(RunRequest req);
   Cancel cancel(std::int64_t id);
   bool active(std::int64_t id) const;  // queued or running in this process
@@ -62,6 +72,7 @@ class RunManager {
   storage::Store& store_;
   Hub& hub_;
   std::size_t max_queue_;
+  FaultInjection faults_;
   mutable std::mutex mutex_;
   std::condition_variable cv_;
   std::deque<Job> queue_;

@@ -309,7 +309,7 @@ int serve(const ServerOptions& opts, std::ostream& out) {
 
   storage::Store store(options.db);
   Hub hub;
-  RunManager runs(store, hub, options.workers, options.max_queue);
+  RunManager runs(store, hub, options.workers, options.max_queue, options.faults);
   Routes routes(store, hub, runs, options);
   Context ctx{options, store, hub, routes, {}, {}, {}};
 

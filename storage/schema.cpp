@@ -70,7 +70,12 @@ CREATE TABLE idempotency_keys (
 int current_version(Connection& db) {
   db.exec("CREATE TABLE IF NOT EXISTS schema_version (version INTEGER NOT NULL)");
   auto& st = db.prepare("SELECT MAX(version) FROM schema_version");
-  return st.step() && !st.null_at(0) ? static_cast<int>(st.int_at(0)) : 0;
+  int v = 0;
+  // Stepped to the end: left on its row, the cached statement would hold a read transaction on
+  // the writer connection, and no checkpoint could then copy the WAL back.
+  while (st.step())
+    if (!st.null_at(0)) v = static_cast<int>(st.int_at(0));
+  return v;
 }
 
 }  // namespace

@@ -4,7 +4,8 @@ namespace lass::storage {
 namespace {
 
 [[noreturn]] void fail(sqlite3* db, const std::string& what) {
-  throw StorageError(what + ": " + (db ? sqlite3_errmsg(db) : "out of memory"));
+  throw StorageError(what + ": " + (db ? sqlite3_errmsg(db) : "out of memory"),
+                     db ? sqlite3_extended_errcode(db) : SQLITE_NOMEM);
 }
 
 }  // namespace
@@ -13,19 +14,27 @@ Connection::Connection(const std::string& path, bool read_only) {
   const int flags =
       (read_only ? SQLITE_OPEN_READONLY : SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE) |
       SQLITE_OPEN_NOMUTEX;
-  if (sqlite3_open_v2(path.c_str(), &db_, flags, nullptr) != SQLITE_OK) {
+  if (const int rc = sqlite3_open_v2(path.c_str(), &db_, flags, nullptr); rc != SQLITE_OK) {
     const std::string msg = db_ ? sqlite3_errmsg(db_) : "out of memory";
     sqlite3_close(db_);
     db_ = nullptr;
-    throw StorageError("cannot open database " + path + ": " + msg);
+    throw StorageError("cannot open database " + path + ": " + msg, rc);
   }
   sqlite3_busy_timeout(db_, 5000);
-  if (!read_only) {
+  if (read_only) return;
+  try {
+    // SQLite silently opens a write-protected file read-only; a writer must not start so.
+    if (sqlite3_db_readonly(db_, "main") == 1)
+      throw StorageError("cannot open database " + path + " for writing: it is read-only",
+                         SQLITE_READONLY);
     exec("PRAGMA journal_mode=WAL");
     // NORMAL is durable across process crashes (kill -9) in WAL mode; only power loss may
     // lose the last transactions, never consistency.
     exec("PRAGMA synchronous=NORMAL");
     exec("PRAGMA foreign_keys=ON");
+  } catch (...) {
+    sqlite3_close(db_);  // the destructor does not run for a constructor that throws
+    throw;
   }
 }
 
@@ -39,7 +48,7 @@ void Connection::exec(const std::string& sql) {
   if (sqlite3_exec(db_, sql.c_str(), nullptr, nullptr, &err) != SQLITE_OK) {
     const std::string msg = err ? err : "unknown error";
     sqlite3_free(err);
-    throw StorageError("sql failed: " + msg);
+    throw StorageError("sql failed: " + msg, sqlite3_extended_errcode(db_));
   }
 }
 

@@ -1,10 +1,12 @@
 #include "storage/store.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <ctime>
 #include <future>
 #include <iostream>
+#include <utility>
 
 #include "storage/schema.h"
 
@@ -12,6 +14,61 @@ namespace lass::storage {
 namespace {
 
 constexpr std::size_t kMaxBatch = 2000;  // writes per transaction
+// Pause after a batch lost to a storage failure before the next attempt (retried final states).
+constexpr auto kRetryPause = std::chrono::milliseconds(200);
+
+// The WAL's bound. SQLite's own checkpoint (PASSIVE, past 1000 frames) never waits for readers;
+// should readers ever keep it from rewinding the WAL, past kWalRestartFrames a RESTART checkpoint
+// waits (busy timeout) for the readers of old frames, so the next commit rewinds it, and
+// journal_size_limit truncates the file. (The soak of 10,000 runs once grew a 2.8 GB WAL: the
+// writer held a read transaction through statements left on a row; see open_writer.)
+constexpr int kWalRestartFrames = 16384;  // 64 MiB of 4 KiB pages
+constexpr const char* kJournalSizeLimit = "PRAGMA journal_size_limit=67108864";
+
+int checkpoint_hook(void*, sqlite3* db, const char* name, int frames) {
+  if (frames >= kWalRestartFrames)
+    sqlite3_wal_checkpoint_v2(db, name, SQLITE_CHECKPOINT_RESTART, nullptr, nullptr);
+  else if (frames >= 1000)  // SQLite's default, which this hook replaces
+    sqlite3_wal_checkpoint_v2(db, name, SQLITE_CHECKPOINT_PASSIVE, nullptr, nullptr);
+  return SQLITE_OK;
+}
+
+// Why a write failed, in words fit for a client: SQLite's own messages may name paths.
+std::string describe(int code) {
+  switch (code & 0xff) {
+    case SQLITE_READONLY:
+      return "the archive is read-only";
+    case SQLITE_FULL:
+      return "the archive's disk is full";
+    case SQLITE_IOERR:
+      return "the archive had an I/O error";
+    case SQLITE_CANTOPEN:
+    case SQLITE_PERM:
+      return "the archive cannot be opened for writing";
+    case SQLITE_BUSY:
+    case SQLITE_LOCKED:
+      return "the archive is locked by another process";
+    default:
+      return "the archive rejected the write";
+  }
+}
+
+// Failures of the archive rather than of one statement: they may pass, so final states retry.
+bool storage_failure(int code) {
+  switch (code & 0xff) {
+    case SQLITE_READONLY:
+    case SQLITE_FULL:
+    case SQLITE_IOERR:
+    case SQLITE_CANTOPEN:
+    case SQLITE_PERM:
+    case SQLITE_BUSY:
+    case SQLITE_LOCKED:
+    case SQLITE_NOMEM:
+      return true;
+    default:
+      return false;
+  }
+}
 
 const char* kRunColumns =
     "id, status, created_at, IFNULL(started_at,''), IFNULL(finished_at,''), label, "
@@ -70,28 +127,68 @@ class Store::ReaderLease {
 };
 
 Store::Store(const std::string& path) : path_(path) {
-  writer_db_ = std::make_unique<Connection>(path, false);
-  migrate(*writer_db_);
-  // A previous process that stopped without finishing its runs (crash, kill -9).
-  writer_db_->exec("BEGIN IMMEDIATE");
-  writer_db_
-      ->prepare(
+  try {
+    open_writer();
+  } catch (const StorageError& e) {
+    // Cannot be written (write-protected file or folder, full disk): serve it read-only if it
+    // can be read, otherwise fail with the writer's reason.
+    bool readable = true;
+    try {
+      ReaderLease db(*this);
+      auto& st = db->prepare("SELECT IFNULL(MAX(id),0) FROM runs");
+      st.step();
+      next_id_ = st.int_at(0) + 1;
+      auto& sw = db->prepare("SELECT IFNULL(MAX(id),0) FROM sweeps");
+      sw.step();
+      next_sweep_id_ = sw.int_at(0) + 1;
+    } catch (const StorageError&) {
+      readable = false;
+    }
+    if (!readable) throw;
+    std::cerr << "lass storage: " << e.what()
+              << "; serving the archive read-only until it can be written\n";
+    failing_ = true;
+  }
+  writer_ = std::thread([this] { writer_loop(); });
+}
+
+// Opens the read-write connection (the writer thread's, or the constructor's). The first time,
+// runs a previous process left queued or running are marked interrupted.
+void Store::open_writer() {
+  auto db = std::make_unique<Connection>(path_, false);
+  db->exec(kJournalSizeLimit);
+  sqlite3_wal_hook(db->handle(), checkpoint_hook, nullptr);
+  migrate(*db);
+  if (!writer_opened_) {  // a previous process that stopped without finishing (crash, kill -9)
+    db->exec("BEGIN IMMEDIATE");
+    db->prepare(
           "UPDATE runs SET status='interrupted', finished_at=?, "
           "error='the server stopped before the run finished' "
           "WHERE status IN ('queued','running')",
           {now_iso8601()})
-      .run();
-  interrupted_on_open_ = sqlite3_changes(writer_db_->handle());
-  writer_db_->prepare("UPDATE sweeps SET status='interrupted' WHERE status IN ('queued','running')")
-      .run();
-  writer_db_->exec("COMMIT");
-  auto& st = writer_db_->prepare("SELECT IFNULL(MAX(id),0) FROM runs");
-  st.step();
-  next_id_ = st.int_at(0) + 1;
-  auto& sw = writer_db_->prepare("SELECT IFNULL(MAX(id),0) FROM sweeps");
-  sw.step();
-  next_sweep_id_ = sw.int_at(0) + 1;
-  writer_ = std::thread([this] { writer_loop(); });
+        .run();
+    interrupted_on_open_ = sqlite3_changes(db->handle());
+    db->prepare("UPDATE sweeps SET status='interrupted' WHERE status IN ('queued','running')")
+        .run();
+    db->exec("COMMIT");
+  }
+  // Stepped to the end: a cached statement left on its row keeps a read transaction open on
+  // the writer, and then no checkpoint can copy the WAL back (it grew without bound).
+  auto max_id = [&db](const char* sql) {
+    auto& st = db->prepare(sql);
+    std::int64_t v = 0;
+    while (st.step()) v = st.int_at(0);
+    return v;
+  };
+  const std::int64_t runs_max = max_id("SELECT IFNULL(MAX(id),0) FROM runs");
+  const std::int64_t sweeps_max = max_id("SELECT IFNULL(MAX(id),0) FROM sweeps");
+  {
+    std::lock_guard lock(id_mutex_);
+    next_id_ = std::max(next_id_, runs_max + 1);
+    next_sweep_id_ = std::max(next_sweep_id_, sweeps_max + 1);
+  }
+  writer_db_ = std::move(db);
+  writer_opened_ = true;
 }
 
 Store::~Store() {
@@ -102,11 +199,24 @@ Store::~Store() {
   cv_.notify_all();
   writer_.join();
   readers_.clear();
+  if (!writer_db_) return;
   try {
     writer_db_->exec("PRAGMA wal_checkpoint(TRUNCATE)");
   } catch (const StorageError&) {
     // a reader elsewhere holds the WAL; the next open checkpoints it
   }
+}
+
+std::optional<std::string> Store::run_write_failed(std::int64_t id) const {
+  std::lock_guard lock(failed_mutex_);
+  auto it = failed_runs_.find(id);
+  if (it == failed_runs_.end()) return std::nullopt;
+  return it->second;
+}
+
+void Store::note_lost(std::int64_t run_id, int code) {
+  std::lock_guard lock(failed_mutex_);
+  failed_runs_.emplace(run_id, describe(code));
 }
 
 // The next id of a table (runs or sweeps), allocated before the insert is queued.
@@ -115,12 +225,18 @@ std::int64_t Store::take_id(std::int64_t& counter) {
   return counter++;
 }
 
-// Queues a write and blocks until the writer thread has committed it.
+// Queues a write and blocks until the writer thread has committed it; throws WriteFailed when
+// it was not.
 void Store::apply_and_wait(std::function<void(Connection&)> apply) {
   auto done = std::make_shared<std::promise<void>>();
   auto fut = done->get_future();
-  enqueue({std::move(apply), [done] { done->set_value(); }});
-  fut.wait();
+  Op op{std::move(apply), {}};
+  op.result = [done](const OpError* e) {
+    if (!e) return done->set_value();
+    done->set_exception(std::make_exception_ptr(WriteFailed(describe(e->code), e->code)));
+  };
+  enqueue(std::move(op));
+  fut.get();
 }
 
 void Store::enqueue(Op op) {
@@ -131,37 +247,85 @@ void Store::enqueue(Op op) {
   cv_.notify_one();
 }
 
-void Store::writer_loop() {
-  for (;;) {
-    std::vector<Op> batch;
-    {
-      std::unique_lock lock(mutex_);
-      cv_.wait(lock, [this] { return stopping_ || !queue_.empty(); });
-      if (queue_.empty() && stopping_) return;
-      while (!queue_.empty() && batch.size() < kMaxBatch) {
-        batch.push_back(std::move(queue_.front()));
-        queue_.pop_front();
-      }
-    }
-    try {
-      writer_db_->exec("BEGIN IMMEDIATE");
-      for (auto& op : batch) {
-        try {
-          op.apply(*writer_db_);
-        } catch (const StorageError& e) {
-          std::cerr << "lass storage: " << e.what() << "\n";  // that write only
+// One transaction for the batch; each op's error (nullopt: committed). A statement error that
+// leaves the transaction open costs that write only; one that ends it (a full disk, I/O error,
+// read-only file may roll the whole transaction back), or a failed BEGIN or COMMIT, costs all.
+std::vector<std::optional<Store::OpError>> Store::commit(std::vector<Op>& batch) {
+  std::vector<std::optional<OpError>> errors(batch.size());
+  std::optional<OpError> whole;
+  try {
+    if (!writer_db_) open_writer();
+    writer_db_->exec("BEGIN IMMEDIATE");
+    for (std::size_t i = 0; i < batch.size() && !whole; ++i) {
+      try {
+        batch[i].apply(*writer_db_);
+      } catch (const StorageError& e) {
+        errors[i] = OpError{e.what(), e.code()};
+        if (sqlite3_get_autocommit(writer_db_->handle())) {
+          whole = errors[i];
+        } else {
+          // That write only; storage failures are logged once per outage (writer_loop).
+          if (!storage_failure(e.code())) std::cerr << "lass storage: " << e.what() << "\n";
+          // Noted now, so that a final state later in this batch already sees it.
+          if (batch[i].run_id != 0 && !batch[i].retry) note_lost(batch[i].run_id, e.code());
         }
       }
-      writer_db_->exec("COMMIT");
-    } catch (const StorageError& e) {
-      std::cerr << "lass storage: batch failed: " << e.what() << "\n";
+    }
+    if (!whole) writer_db_->exec("COMMIT");
+  } catch (const StorageError& e) {
+    whole = OpError{e.what(), e.code()};
+  }
+  if (whole) {
+    if (writer_db_ && !sqlite3_get_autocommit(writer_db_->handle())) {
       try {
         writer_db_->exec("ROLLBACK");
       } catch (const StorageError&) {
       }
     }
-    for (auto& op : batch)
+    for (std::size_t i = 0; i < batch.size(); ++i) {
+      errors[i] = whole;
+      if (batch[i].run_id != 0 && !batch[i].retry) note_lost(batch[i].run_id, whole->code);
+    }
+  }
+  return errors;
+}
+
+void Store::writer_loop() {
+  std::unique_lock lock(mutex_);
+  for (;;) {
+    cv_.wait(lock, [this] { return stopping_ || !queue_.empty(); });
+    if (queue_.empty() && stopping_) return;
+    std::vector<Op> batch;
+    while (!queue_.empty() && batch.size() < kMaxBatch) {
+      batch.push_back(std::move(queue_.front()));
+      queue_.pop_front();
+    }
+    const bool last_chance = stopping_;
+    lock.unlock();
+    const auto errors = commit(batch);
+    std::vector<Op> again;  // final states, retried after a storage failure
+    std::optional<OpError> failure;
+    for (std::size_t i = 0; i < batch.size(); ++i) {
+      Op& op = batch[i];
+      const bool storage = errors[i] && storage_failure(errors[i]->code);
+      if (storage && !failure) failure = errors[i];
+      if (storage && op.retry && !last_chance) {
+        again.push_back(std::move(op));
+        continue;
+      }
+      if (op.result) op.result(errors[i] ? &*errors[i] : nullptr);
       if (op.committed) op.committed();
+    }
+    if (failure.has_value() != failing_) {  // log the start and the end of an outage only
+      failing_ = failure.has_value();
+      if (failing_)
+        std::cerr << "lass storage: writes failing: " << failure->what << "\n";
+      else
+        std::cerr << "lass storage: writes succeed again\n";
+    }
+    lock.lock();
+    for (auto it = again.rbegin(); it != again.rend(); ++it) queue_.push_front(std::move(*it));
+    if (failure) cv_.wait_for(lock, kRetryPause, [this] { return stopping_; });
   }
 }
 
@@ -189,7 +353,8 @@ void Store::mark_running(std::int64_t id) {
   enqueue({[=](Connection& db) {
              db.prepare("UPDATE runs SET status='running', started_at=? WHERE id=?", {t, id}).run();
            },
-           {}});
+           {},
+           id});
 }
 
 void Store::add_sample(std::int64_t id, std::int64_t seq, double t_s, std::string data) {
@@ -198,7 +363,8 @@ void Store::add_sample(std::int64_t id, std::int64_t seq, double t_s, std::strin
                         {id, seq, t_s, data})
                  .run();
            },
-           {}});
+           {},
+           id});
 }
 
 void Store::add_event(std::int64_t id, std::int64_t seq, double t_s, std::string data) {
@@ -207,7 +373,8 @@ void Store::add_event(std::int64_t id, std::int64_t seq, double t_s, std::string
                         {id, seq, t_s, data})
                  .run();
            },
-           {}});
+           {},
+           id});
 }
 
 void Store::set_progress(std::int64_t id, double t_s, double fraction) {
@@ -216,20 +383,36 @@ void Store::set_progress(std::int64_t id, double t_s, double fraction) {
                         {t_s, fraction, id})
                  .run();
            },
-           {}});
+           {},
+           id});
 }
 
 void Store::finish_run(std::int64_t id, const std::string& status, const std::string& result_json,
                        const std::string& error, std::function<void()> committed) {
   const std::string t = now_iso8601();
-  enqueue({[=](Connection& db) {
-             db.prepare(
-                   "UPDATE runs SET status=?, finished_at=?, result_json=?, error=? WHERE id=?",
-                   {status, t, result_json.empty() ? Value{nullptr} : Value{result_json},
-                    error.empty() ? Value{nullptr} : Value{error}, id})
-                 .run();
-           },
-           std::move(committed)});
+  Op op{[=, this](Connection& db) {
+          std::string st = status, result = result_json, why = error;
+          if (!result.empty()) {  // a success; not when the archive lost part of the run
+            if (auto lost = run_write_failed(id)) {
+              st = "failed";
+              result.clear();
+              why = "the run's telemetry could not be stored: " + *lost;
+            }
+          }
+          db.prepare("UPDATE runs SET status=?, finished_at=?, result_json=?, error=? WHERE id=?",
+                     {st, t, result.empty() ? Value{nullptr} : Value{result},
+                      why.empty() ? Value{nullptr} : Value{why}, id})
+              .run();
+        },
+        [this, id, committed = std::move(committed)] {
+          {
+            std::lock_guard lock(failed_mutex_);
+            failed_runs_.erase(id);
+          }
+          if (committed) committed();
+        },
+        id, /*retry=*/true};
+  enqueue(std::move(op));
 }
 
 std::int64_t Store::create_sweep(const std::string& label, const std::string& request_json,
@@ -261,7 +444,9 @@ void Store::update_sweep(std::int64_t id, const std::string& status, double frac
                     error.empty() ? Value{nullptr} : Value{error}, id})
                  .run();
            },
-           {}});
+           {},
+           0,
+           /*retry=*/status != "running"});
 }
 
 std::optional<SweepRecord> Store::sweep(std::int64_t id) {
@@ -297,7 +482,11 @@ void Store::delete_run(std::int64_t id) {
 }
 
 void Store::flush() {
-  apply_and_wait([](Connection&) {});
+  try {
+    apply_and_wait([](Connection&) {});
+  } catch (const WriteFailed&) {
+    // flush only waits; the writes that failed were reported where they were made
+  }
 }
 
 std::unique_ptr<Connection> Store::acquire_reader() {

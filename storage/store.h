@@ -3,11 +3,20 @@
 // queued writes in batches (one transaction per batch, prepared statements); readers use their
 // own read-only connections from a small pool, so queries never wait for a batch. Opening the
 // archive marks runs left queued or running by a previous process as `interrupted`.
+//
+// Write failures (read-only file, full disk, I/O error): the writes that wait (create_run,
+// delete_run, create_sweep) throw WriteFailed; a run whose samples, events or progress were lost
+// is reported by run_write_failed(), and its final state, if it claims success, is stored as
+// `failed` with the reason; final states (finish_run, terminal update_sweep) are retried until
+// they commit or the Store closes. An archive that cannot be written when it opens is served
+// read-only; each batch then tries to open it for writing again, so writes resume once it can.
 
+#include <atomic>
 #include <condition_variable>
 #include <cstdint>
 #include <deque>
 #include <functional>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -49,6 +58,12 @@ struct Row {
   std::string data;
 };
 
+// A write that was not committed; what() says why in words fit for a client (no paths).
+class WriteFailed : public StorageError {
+ public:
+  using StorageError::StorageError;
+};
+
 // ISO 8601 UTC with milliseconds, e.g. 2024-05-01T12:00:00.123Z.
 std::string now_iso8601();
 
@@ -60,10 +75,14 @@ class Store {
   Store& operator=(const Store&) = delete;
 
   // Runs marked interrupted when this Store opened.
-  int interrupted_on_open() const { return interrupted_on_open_; }
+  int interrupted_on_open() const { return interrupted_on_open_.load(); }
+  // Why a write of run `id` was lost (nullopt while all of them committed). Forgotten once the
+  // run's final state commits.
+  std::optional<std::string> run_write_failed(std::int64_t id) const;
 
   // ---- writes, committed in queue order ----
   // Inserts a queued run (and its idempotency key when not empty); waits for the commit.
+  // Throws WriteFailed when it is not stored.
   std::int64_t create_run(const std::string& label, const std::string& scenario_json,
                           const std::string& scenario_hash, const std::string& code_version,
                           const std::string& idempotency_key = "",
@@ -82,7 +101,7 @@ class Store {
                             const std::string& code_version);
   void update_sweep(std::int64_t id, const std::string& status, double fraction,
                     const std::string& result_json = "", const std::string& error = "");
-  // Waits until every write queued so far is committed.
+  // Waits until every write queued so far is committed (or has failed).
   void flush();
 
   // ---- reads ----
@@ -98,22 +117,34 @@ class Store {
   std::string integrity_check();  // "ok" when sound
 
  private:
+  struct OpError {
+    std::string what;
+    int code = 0;  // SQLite's extended result code
+  };
   struct Op {
     std::function<void(Connection&)> apply;
-    std::function<void()> committed;
+    std::function<void()> committed;  // after the commit, or once the write is given up
+    std::int64_t run_id = 0;          // the run whose data it writes (0: none)
+    bool retry = false;               // a final state: retried after a storage failure
+    std::function<void(const OpError*)> result = {};  // nullptr: committed
   };
   class ReaderLease;
 
   void enqueue(Op op);
   void apply_and_wait(std::function<void(Connection&)> apply);
   std::int64_t take_id(std::int64_t& counter);
+  void open_writer();
+  std::vector<std::optional<OpError>> commit(std::vector<Op>& batch);
+  void note_lost(std::int64_t run_id, int code);
   void writer_loop();
   std::unique_ptr<Connection> acquire_reader();
   void release_reader(std::unique_ptr<Connection> c);
 
   std::string path_;
-  std::unique_ptr<Connection> writer_db_;
-  int interrupted_on_open_ = 0;
+  std::unique_ptr<Connection> writer_db_;  // null while the archive cannot be written
+  bool writer_opened_ = false;             // once: runs of a previous process marked
+  bool failing_ = false;                   // the last batch failed (logged once per outage)
+  std::atomic<int> interrupted_on_open_{0};
   std::int64_t next_sweep_id_ = 1;
   std::int64_t next_id_ = 1;
   std::mutex id_mutex_;
@@ -123,6 +154,9 @@ class Store {
   std::deque<Op> queue_;
   bool stopping_ = false;
   std::thread writer_;
+
+  mutable std::mutex failed_mutex_;
+  std::map<std::int64_t, std::string> failed_runs_;  // run id -> why a write was lost
 
   std::mutex readers_mutex_;
   std::vector<std::unique_ptr<Connection>> readers_;

@@ -17,13 +17,16 @@ OPENAPI = json.loads((ROOT / "api" / "openapi.json").read_text())
 
 
 class Server:
-    """One `lass serve` process; stop() always ends it (SIGTERM, then SIGKILL)."""
+    """One `lass serve` process; stop() always ends it (SIGTERM, then SIGKILL). `uid`: run it as
+    that user (setpriv execs in place, so proc.pid is the server's), for faults root ignores."""
 
-    def __init__(self, db, *args):
+    def __init__(self, db, *args, uid=None):
         self.db = str(db)
         self.args = list(args)
+        prefix = [] if uid is None else ["setpriv", f"--reuid={uid}", f"--regid={uid}",
+                                         "--clear-groups", "--"]
         self.proc = subprocess.Popen(
-            [LASS_EXE, "serve", "--port", "0", "--db", self.db, *self.args],
+            [*prefix, LASS_EXE, "serve", "--port", "0", "--db", self.db, *self.args],
             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
         line = self.proc.stdout.readline()
         assert line.startswith("listening on http://"), (line, self.proc.stderr.read())
@@ -66,8 +69,8 @@ class Server:
 def start_server(tmp_path):
     started = []
 
-    def start(*args, db=None):
-        s = Server(db or tmp_path / "lass.db", *args)
+    def start(*args, db=None, uid=None):
+        s = Server(db or tmp_path / "lass.db", *args, uid=uid)
         started.append(s)
         return s
 
