@@ -15,10 +15,37 @@ endif()
 option(LASS_WERROR "Treat compiler warnings as errors" OFF)
 option(LASS_BUILD_TESTS "Build the test suite" ON)
 option(LASS_BUILD_BENCHMARKS "Build the Google Benchmark executables" ON)
+option(LASS_FUZZ "Build the libFuzzer targets in fuzz/ (clang++ only; docs/fuzzing.md)" OFF)
+set(LASS_SANITIZE "" CACHE STRING
+    "Sanitizers for every target, e.g. address,undefined (empty: none; docs/fuzzing.md)")
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(LASS_WERROR)
   add_compile_options(-Werror)
+endif()
+
+# Sanitizers apply to every library and executable, so a finding anywhere stops the process
+# (UBSan included: no recovery). The fuzz targets also need libFuzzer's coverage instrumentation
+# in the libraries they call; the -fsanitize=fuzzer link is in fuzz/CMakeLists.txt.
+if(LASS_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "LASS_FUZZ needs clang++ (-DCMAKE_CXX_COMPILER=clang++); "
+                        "the compiler is ${CMAKE_CXX_COMPILER_ID}")
+  endif()
+  if(NOT LASS_SANITIZE)
+    set(LASS_SANITIZE address,undefined)
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+if(LASS_SANITIZE)
+  add_compile_options(-fsanitize=${LASS_SANITIZE} -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${LASS_SANITIZE})
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    # GCC's sanitizer instrumentation makes -Wmaybe-uninitialized fire falsely (boost::optional
+    # in Boost.Beast's parser); the normal build keeps the warning.
+    add_compile_options(-Wno-maybe-uninitialized)
+  endif()
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -42,6 +69,9 @@ add_subdirectory(api)
 add_subdirectory(storage)
 add_subdirectory(server)
 add_subdirectory(cli)
+if(LASS_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 
 if(LASS_BUILD_TESTS)
   enable_testing()

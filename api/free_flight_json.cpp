@@ -470,7 +470,7 @@ json read_json_document(const std::string& path) {
     std::ifstream in(path);
     if (!in) throw ValidationError(path, {{"", "cannot open the file for reading"}});
     return json::parse(in);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse_error; out_of_range for 1e400 (docs/fuzzing.md)
     throw ValidationError(document_source(path),
                           {{"", std::string("malformed JSON: ") + e.what()}});
   }

@@ -38,7 +38,13 @@ void render(const json& v, int depth, std::string& out, std::size_t budget) {
 std::string short_value(const json& v) {
   std::string s;
   render(v, 0, s, 64);
-  if (s.size() > 60) s = s.substr(0, 57) + "...";
+  if (s.size() > 60) {
+    // Cut on a UTF-8 character boundary (never before a continuation byte 10xxxxxx): half a
+    // character made the message invalid UTF-8, which json::dump refuses (docs/fuzzing.md).
+    std::size_t cut = 57;
+    while (cut > 0 && (static_cast<unsigned char>(s[cut]) & 0xC0) == 0x80) --cut;
+    s = s.substr(0, cut) + "...";
+  }
   return s;
 }
 

@@ -230,7 +230,7 @@ Vehicle load_vehicle(const std::string& path) {
   json doc;
   try {
     doc = json::parse(in);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse_error; out_of_range for 1e400 (docs/fuzzing.md)
     throw ValidationError(path, {{"", std::string("malformed JSON: ") + e.what()}});
   }
   return vehicle_from_json(doc, path);

@@ -231,6 +231,20 @@ std::string content_type_of(const fs::path& p) {
   return it == types.end() ? "application/octet-stream" : it->second;
 }
 
+// The service reads no files named by a client: a scenario's `vehicle_file` would let a request
+// probe the server's file system (the parse error quotes what it read) or block an I/O thread on
+// a FIFO. Over HTTP the built-in data set is flown; `lass run` reads vehicle files.
+bool refuse_vehicle_file(const json& scenario, json& errors) {
+  if (!scenario.is_object() || !scenario.contains("vehicle_file")) return false;
+  const json& v = scenario["vehicle_file"];
+  if (v.is_string() && v.get_ref<const std::string&>().empty()) return false;
+  errors.push_back({{"path", "/scenario/vehicle_file"},
+                    {"message",
+                     "must be empty over HTTP: the service flies the built-in vehicle data set "
+                     "(vehicle files are read by the command line, lass run)"}});
+  return true;
+}
+
 }  // namespace
 
 Response problem(http::status status, const std::string& title, const std::string& detail,
@@ -270,7 +284,7 @@ namespace {
 std::string scenario_name(const std::string& scenario_json) {
   const json s = json::parse(scenario_json, nullptr, false);
   return s.is_object() && s.contains("name") && s["name"].is_string() ? s["name"].get<std::string>()
-                                                                     : "";
+                                                                      : "";
 }
 
 }  // namespace
@@ -494,7 +508,9 @@ Response Routes::post_sweep(const Request& req) {
   }
   std::optional<api::LoadedScenario> loaded;
   try {
-    loaded = api::scenario_from_json(body.value("scenario", json::object()), "scenario");
+    const json scenario = body.value("scenario", json::object());
+    if (!refuse_vehicle_file(scenario, errors))
+      loaded = api::scenario_from_json(scenario, "scenario");
   } catch (const api::ValidationError& e) {
     for (const auto& fe : e.errors())
       errors.push_back({{"path", "/scenario" + fe.path}, {"message", fe.message}});
@@ -590,7 +606,8 @@ Response Routes::post_run(const Request& req) {
   }
   std::optional<api::LoadedScenario> loaded;
   try {
-    loaded = api::scenario_from_json(scenario, "scenario");
+    if (!refuse_vehicle_file(scenario, errors))
+      loaded = api::scenario_from_json(scenario, "scenario");
   } catch (const api::ValidationError& e) {
     for (const auto& fe : e.errors())
       errors.push_back({{"path", "/scenario" + fe.path}, {"message", fe.message}});
