@@ -266,24 +266,28 @@ TEST(VcRotation, ReturnToLaunchSitePitchAroundViaPlatformX) {
 }
 
 // Point mass in inverse-square gravity, thrust along the commanded A_DP, guidance each second.
-TEST(AbortGuidance, DownrangeAbortReachesTheIntermediateTarget) {
-  AbortGuidanceConfig c = config_for(25, 300);
-  c.open_loop_s = 10;
-  AbortGuidance g(c);
+// A point-mass downrange abort at 300 s, 1.24 g at abort (mass normalised to 1), flown closed
+// loop with ABGUID once a second until it requests the cut-off (or 4,000 passes): every pass's
+// output, and the state at the last pass.
+struct PointMassAbort {
+  std::vector<AbortGuidanceOutput> passes;
+  AbortGuidanceInput final_state;
+  AbortGuidanceConfig config;
+};
+PointMassAbort fly_point_mass_abort() {
+  PointMassAbort run;
+  run.config = config_for(25, 300);
+  run.config.open_loop_s = 10;
+  AbortGuidance g(run.config);
   AbortGuidanceInput in = state(300, 300000, 1.5e6, 500, 10000);
-  const double mu = c.targeting.earth.mu_ft3_s2;
-  const double f_over_m0 = 40.0;  // 1.24 g at abort
-  double m = 1.0, f = f_over_m0;  // mass normalised to 1 at abort
-  AbortGuidanceOutput o;
-  const double dt = 0.1;
-  bool cut = false;
-  for (int k = 0; k < 4000 && !cut; ++k) {
+  const double mu = run.config.targeting.earth.mu_ft3_s2;
+  const double f = 40.0, dt = 0.1;
+  double m = 1.0;
+  for (int k = 0; k < 4000; ++k) {
     in.thrust_accel_fps2 = f / m;
-    o = g.update(in);
-    if (o.cutoff_requested) {
-      cut = true;
-      break;
-    }
+    run.passes.push_back(g.update(in));
+    const AbortGuidanceOutput& o = run.passes.back();
+    if (o.cutoff_requested) break;
     const double a = std::min(f / m, kAl);
     const Eigen::Vector3d thrust = a * o.a_dp_fps2.normalized();
     for (int j = 0; j < 10; ++j) {
@@ -294,6 +298,15 @@ TEST(AbortGuidance, DownrangeAbortReachesTheIntermediateTarget) {
     }
     in.time_s += 1.0;
   }
+  run.final_state = in;
+  return run;
+}
+
+TEST(AbortGuidance, DownrangeAbortReachesTheIntermediateTarget) {
+  const PointMassAbort run = fly_point_mass_abort();
+  const AbortGuidanceOutput& o = run.passes.back();
+  const AbortGuidanceInput& in = run.final_state;
+  const bool cut = o.cutoff_requested;
   ASSERT_TRUE(cut);
   const Eigen::Vector3d v = o.target.platform_to_guidance * in.v_p_fps;
   std::printf(
@@ -312,28 +325,9 @@ TEST(AbortGuidance, DownrangeAbortReachesTheIntermediateTarget) {
 TEST(AbortGuidance, ShortTimeToGoHoldsTheLastSteeringAndCountsDownToCutoff) {
   // The point-mass downrange abort of the previous test: below T_GO 5 s the attitude and thrust
   // direction of the last eq-11 pass are held and T_GO falls by the pass interval each pass.
-  AbortGuidanceConfig c = config_for(25, 300);
-  c.open_loop_s = 10;
-  AbortGuidance g(c);
-  AbortGuidanceInput in = state(300, 300000, 1.5e6, 500, 10000);
-  const double mu = c.targeting.earth.mu_ft3_s2;
-  double m = 1.0;
-  std::vector<AbortGuidanceOutput> passes;
-  for (int k = 0; k < 400; ++k) {
-    in.thrust_accel_fps2 = 40.0 / m;
-    passes.push_back(g.update(in));
-    const AbortGuidanceOutput& o = passes.back();
-    if (o.cutoff_requested) break;
-    const double a = std::min(40.0 / m, kAl);
-    const Eigen::Vector3d thrust = a * o.a_dp_fps2.normalized();
-    for (int j = 0; j < 10; ++j) {
-      const Eigen::Vector3d grav = -mu * in.r_p_ft / std::pow(in.r_p_ft.norm(), 3);
-      in.v_p_fps += (thrust + grav) * 0.1;
-      in.r_p_ft += in.v_p_fps * 0.1;
-      m -= m * a / kVe * 0.1;
-    }
-    in.time_s += 1.0;
-  }
+  const PointMassAbort run = fly_point_mass_abort();
+  const std::vector<AbortGuidanceOutput>& passes = run.passes;
+  const AbortGuidanceConfig& c = run.config;
   ASSERT_TRUE(passes.back().cutoff_requested);
   size_t first_frozen = 0;
   while (first_frozen < passes.size() && !passes[first_frozen].steering_frozen) ++first_frozen;
