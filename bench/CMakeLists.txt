@@ -3,4 +3,8 @@ if(LASS_BENCH_SOURCES)
   add_executable(lass_bench ${LASS_BENCH_SOURCES})
   target_link_libraries(lass_bench PRIVATE lass_api lass_storage benchmark::benchmark)
   set_target_properties(lass_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+  # The WebSocket load client of scripts/bench (Beast, through lass_server's usage requirements).
+  add_executable(lass_ws_load ${CMAKE_CURRENT_SOURCE_DIR}/tools/ws_load.cpp)
+  target_link_libraries(lass_ws_load PRIVATE lass_server)
+  set_target_properties(lass_ws_load PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 endif()

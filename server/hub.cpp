@@ -5,10 +5,20 @@ namespace lass::server {
 using nlohmann::json;
 
 FramePtr make_sample_frame(std::int64_t seq, json data) {
+  const std::string text = data.dump();
+  return make_sample_frame(seq, std::move(data), text);
+}
+
+// The text json{{"type","sample"},{"seq",seq},{"data",data}}.dump() gives (an object's keys are
+// written sorted), built around the sample's own text instead of copying and dumping it again.
+FramePtr make_sample_frame(std::int64_t seq, json data, std::string_view data_text) {
   auto f = std::make_shared<Frame>();
   f->kind = Frame::Kind::kSample;
   f->seq = seq;
-  f->text = json{{"type", "sample"}, {"seq", seq}, {"data", data}}.dump();
+  const std::string seq_text = std::to_string(seq);
+  f->text.reserve(data_text.size() + seq_text.size() + 32);
+  f->text.append(R"({"data":)").append(data_text).append(R"(,"seq":)").append(seq_text);
+  f->text.append(R"(,"type":"sample"})");
   f->data = std::make_shared<const json>(std::move(data));
   return f;
 }

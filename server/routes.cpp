@@ -314,6 +314,30 @@ json Routes::run_document(const storage::RunRecord& r, bool full) const {
   return doc;
 }
 
+// GET /api/runs/{id}: the document is a function of the stored row alone, so the text made for an
+// identical row is served again (a finished run's row never changes): no JSON parsed or written
+// per request. The cache is bounded; an entry is replaced as soon as its row differs.
+Response Routes::run_document_response(const storage::RunRecord& r) {
+  constexpr std::size_t kMaxCachedDocuments = 256;
+  std::shared_ptr<const std::string> body;
+  {
+    std::lock_guard lock(doc_cache_mutex_);
+    auto it = doc_cache_.find(r.id);
+    if (it != doc_cache_.end() && it->second.record == r) body = it->second.body;
+  }
+  if (!body) {
+    body = std::make_shared<const std::string>(dump_for_client(run_document(r)));
+    std::lock_guard lock(doc_cache_mutex_);
+    if (doc_cache_.size() >= kMaxCachedDocuments && !doc_cache_.count(r.id))
+      doc_cache_.erase(doc_cache_.begin());  // the oldest run
+    doc_cache_[r.id] = CachedDocument{r, body};
+  }
+  Response res{http::status::ok, 11};
+  res.set(http::field::content_type, "application/json");
+  res.body() = *body;
+  return res;
+}
+
 Response Routes::handle(const Request& req) {
   Response res;
   try {
@@ -424,7 +448,7 @@ Response Routes::route(const Request& req) {
         Response r{http::status::no_content, 11};
         return r;
       }
-      return json_response(http::status::ok, run_document(*rec));
+      return run_document_response(*rec);
     }
     if (s[3] == "samples") {
       allow({http::verb::get}, "GET");

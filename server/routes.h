@@ -5,6 +5,8 @@
 
 #include <boost/beast/http.hpp>
 #include <cstdint>
+#include <map>
+#include <memory>
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -59,12 +61,20 @@ class Routes {
   Response static_file(const Request& req);
   Response post_sweep(const Request& req);
   Response get_sweep(std::int64_t id);
+  Response run_document_response(const storage::RunRecord& r);
+
+  struct CachedDocument {
+    storage::RunRecord record;  // the row it was made from
+    std::shared_ptr<const std::string> body;
+  };
 
   storage::Store& store_;
   Hub& hub_;
   RunManager& runs_;
   const ServerOptions& options_;
   std::mutex idempotency_mutex_;
+  std::mutex doc_cache_mutex_;
+  std::map<std::int64_t, CachedDocument> doc_cache_;  // run id -> its last document
   SweepRunner sweeps_;
 };
 

@@ -12,6 +12,9 @@ namespace lass::server {
 using nlohmann::json;
 using Clock = std::chrono::steady_clock;
 
+// How often a run's progress is written (the final progress is always written).
+constexpr auto kProgressEvery = std::chrono::milliseconds(20);
+
 RunManager::RunManager(storage::Store& store, Hub& hub, int workers, std::size_t max_queue,
                        FaultInjection faults)
     : store_(store), hub_(hub), max_queue_(max_queue), faults_(faults) {
@@ -121,8 +124,9 @@ void RunManager::execute(Job& job) {
         throw std::runtime_error("injected fault: worker-throw-at-t=" +
                                  json(faults_.worker_throw_at_t_s).dump());
       json data = api::sample_to_json(s);
-      store_.add_sample(id, sample_seq, s.t_s, data.dump());
-      channel->append(make_sample_frame(sample_seq, std::move(data)));
+      std::string text = data.dump();  // once, for the archive and the WebSocket frame
+      channel->append(make_sample_frame(sample_seq, std::move(data), text));
+      store_.add_sample(id, sample_seq, s.t_s, std::move(text));
       ++sample_seq;
     };
     sim.on_event = [&](const Event& e) {
@@ -136,6 +140,7 @@ void RunManager::execute(Job& job) {
     const double rf = job.req.realtime_factor;
     const double max_t = sc.scenario.max_time_s > 0 ? sc.scenario.max_time_s : 1.0;
     const auto start = Clock::now();
+    auto last_progress = Clock::time_point{};
     while (!sim.done()) {
       if (job.cancel->load()) {
         finish(id, stopping_ ? "interrupted" : "cancelled", "",
@@ -148,7 +153,12 @@ void RunManager::execute(Job& job) {
       }
       sim.step_major();
       const double t = sim.time_s();
-      store_.set_progress(id, t, std::min(1.0, t / max_t));
+      // At most every kProgressEvery of wall time: a full-speed run flies ~480 major cycles in
+      // about 2 ms, and one progress UPDATE each was twice as many writes as its samples.
+      if (const auto now = Clock::now(); now - last_progress >= kProgressEvery) {
+        store_.set_progress(id, t, std::min(1.0, t / max_t));
+        last_progress = now;
+      }
       if (rf > 0) {  // pace: simulated t at wall-clock t / rf; wake often to honour a cancel
         const auto due = start + std::chrono::duration_cast<Clock::duration>(
                                      std::chrono::duration<double>(t / rf));

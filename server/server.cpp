@@ -285,7 +285,13 @@ class Acceptor final : public std::enable_shared_from_this<Acceptor> {
     acceptor_.async_accept(net::make_strand(ioc_), [self = shared_from_this()](beast::error_code ec,
                                                                                tcp::socket socket) {
       if (ec == net::error::operation_aborted || !self->acceptor_.is_open()) return;
-      if (!ec) std::make_shared<HttpSession>(std::move(socket), self->ctx_)->start();
+      if (!ec) {
+        // Responses and frames go out whole in one write each: Nagle would only hold a second
+        // frame back until the client's (delayed) ACK of the first.
+        beast::error_code ignored;
+        socket.set_option(tcp::no_delay(true), ignored);
+        std::make_shared<HttpSession>(std::move(socket), self->ctx_)->start();
+      }
       self->accept();
     });
   }

@@ -53,7 +53,7 @@ void Connection::exec(const std::string& sql) {
 }
 
 Statement& Connection::prepare(const char* sql, const std::vector<Value>& args) {
-  auto it = cache_.find(sql);
+  auto it = cache_.find(std::string_view(sql));  // no std::string built on the hot path
   if (it == cache_.end()) it = cache_.emplace(sql, new Statement(db_, sql)).first;
   it->second->bind(args);
   return *it->second;
@@ -85,6 +85,17 @@ void Statement::bind(const std::vector<Value>& args) {
       rc = sqlite3_bind_null(stmt_, k);
     if (rc != SQLITE_OK) fail(db_, "bind");
   }
+}
+
+void Statement::bind_int(int k, std::int64_t v) {
+  if (sqlite3_bind_int64(stmt_, k, v) != SQLITE_OK) fail(db_, "bind");
+}
+void Statement::bind_real(int k, double v) {
+  if (sqlite3_bind_double(stmt_, k, v) != SQLITE_OK) fail(db_, "bind");
+}
+void Statement::bind_text_static(int k, std::string_view v) {
+  if (sqlite3_bind_text(stmt_, k, v.data(), static_cast<int>(v.size()), SQLITE_STATIC) != SQLITE_OK)
+    fail(db_, "bind");
 }
 
 bool Statement::step() {

@@ -8,6 +8,7 @@
 #include <map>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <variant>
 #include <vector>
 
@@ -43,7 +44,7 @@ class Connection {
 
  private:
   sqlite3* db_ = nullptr;
-  std::map<std::string, Statement*> cache_;
+  std::map<std::string, Statement*, std::less<>> cache_;
 };
 
 class Statement {
@@ -54,6 +55,11 @@ class Statement {
   Statement& operator=(const Statement&) = delete;
 
   void bind(const std::vector<Value>& args);
+  // Binding in place, for the hot paths: after prepare(sql) (which resets and clears).
+  void bind_int(int k, std::int64_t v);
+  void bind_real(int k, double v);
+  // Not copied: `v` must outlive the statement's step()s.
+  void bind_text_static(int k, std::string_view v);
   bool step();  // true while a row is available
   void run();   // steps to completion
   std::int64_t int_at(int col) const;

@@ -17,18 +17,21 @@ constexpr std::size_t kMaxBatch = 2000;  // writes per transaction
 // Pause after a batch lost to a storage failure before the next attempt (retried final states).
 constexpr auto kRetryPause = std::chrono::milliseconds(200);
 
-// The WAL's bound. SQLite's own checkpoint (PASSIVE, past 1000 frames) never waits for readers;
-// should readers ever keep it from rewinding the WAL, past kWalRestartFrames a RESTART checkpoint
-// waits (busy timeout) for the readers of old frames, so the next commit rewinds it, and
+// The WAL's bound. SQLite's own checkpoint (PASSIVE, past 4 MiB of frames) never waits for
+// readers; should readers ever keep it from rewinding the WAL, past kWalRestartBytes a RESTART
+// checkpoint waits (busy timeout) for the readers of old frames, so the next commit rewinds it, and
 // journal_size_limit truncates the file. (The soak of 10,000 runs once grew a 2.8 GB WAL: the
 // writer held a read transaction through statements left on a row; see open_writer.)
-constexpr int kWalRestartFrames = 16384;  // 64 MiB of 4 KiB pages
+// Both bounds are in bytes, so they hold for any page size (the hook's argument).
+constexpr std::int64_t kWalRestartBytes = 64 << 20;
+constexpr std::int64_t kWalPassiveBytes = 4 << 20;  // about SQLite's default, 1000 frames of 4 KiB
 constexpr const char* kJournalSizeLimit = "PRAGMA journal_size_limit=67108864";
 
-int checkpoint_hook(void*, sqlite3* db, const char* name, int frames) {
-  if (frames >= kWalRestartFrames)
+int checkpoint_hook(void* page_size, sqlite3* db, const char* name, int frames) {
+  const auto bytes = static_cast<std::int64_t>(frames) * reinterpret_cast<std::intptr_t>(page_size);
+  if (bytes >= kWalRestartBytes)
     sqlite3_wal_checkpoint_v2(db, name, SQLITE_CHECKPOINT_RESTART, nullptr, nullptr);
-  else if (frames >= 1000)  // SQLite's default, which this hook replaces
+  else if (bytes >= kWalPassiveBytes)  // SQLite's default, which this hook replaces
     sqlite3_wal_checkpoint_v2(db, name, SQLITE_CHECKPOINT_PASSIVE, nullptr, nullptr);
   return SQLITE_OK;
 }
@@ -157,7 +160,12 @@ Store::Store(const std::string& path) : path_(path) {
 void Store::open_writer() {
   auto db = std::make_unique<Connection>(path_, false);
   db->exec(kJournalSizeLimit);
-  sqlite3_wal_hook(db->handle(), checkpoint_hook, nullptr);
+  std::intptr_t page_size = 4096;
+  {
+    auto& st = db->prepare("PRAGMA page_size");
+    while (st.step()) page_size = static_cast<std::intptr_t>(st.int_at(0));
+  }
+  sqlite3_wal_hook(db->handle(), checkpoint_hook, reinterpret_cast<void*>(page_size));
   migrate(*db);
   if (!writer_opened_) {  // a previous process that stopped without finishing (crash, kill -9)
     db->exec("BEGIN IMMEDIATE");
@@ -357,11 +365,26 @@ void Store::mark_running(std::int64_t id) {
            id});
 }
 
+namespace {
+
+// One row of samples or events, bound in place: the JSON text is neither copied into a Value
+// nor by SQLite (it lives in the op until the statement has run).
+void insert_row(Connection& db, const char* sql, std::int64_t id, std::int64_t seq, double t_s,
+                const std::string& data) {
+  auto& st = db.prepare(sql);
+  st.bind_int(1, id);
+  st.bind_int(2, seq);
+  st.bind_real(3, t_s);
+  st.bind_text_static(4, data);
+  st.run();
+}
+
+}  // namespace
+
 void Store::add_sample(std::int64_t id, std::int64_t seq, double t_s, std::string data) {
   enqueue({[=, data = std::move(data)](Connection& db) {
-             db.prepare("INSERT INTO samples(run_id, seq, t_s, data) VALUES (?, ?, ?, ?)",
-                        {id, seq, t_s, data})
-                 .run();
+             insert_row(db, "INSERT INTO samples(run_id, seq, t_s, data) VALUES (?, ?, ?, ?)", id,
+                        seq, t_s, data);
            },
            {},
            id});
@@ -369,9 +392,8 @@ void Store::add_sample(std::int64_t id, std::int64_t seq, double t_s, std::strin
 
 void Store::add_event(std::int64_t id, std::int64_t seq, double t_s, std::string data) {
   enqueue({[=, data = std::move(data)](Connection& db) {
-             db.prepare("INSERT INTO events(run_id, seq, t_s, data) VALUES (?, ?, ?, ?)",
-                        {id, seq, t_s, data})
-                 .run();
+             insert_row(db, "INSERT INTO events(run_id, seq, t_s, data) VALUES (?, ?, ?, ?)", id,
+                        seq, t_s, data);
            },
            {},
            id});

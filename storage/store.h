@@ -35,6 +35,7 @@ struct RunRecord {
   std::string label, scenario_json, scenario_hash, code_version;
   double progress_t_s = 0, progress_fraction = 0;
   std::string result_json, error;  // empty when absent
+  bool operator==(const RunRecord&) const = default;
 };
 
 struct SweepRecord {
