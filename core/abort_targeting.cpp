@@ -116,15 +116,24 @@ AbortTarget abort_target(const TargetingConfig& c, const TargetingInput& in) {
 BurnoutFitResult fit_burnout_curve(const std::function<double(double)>& coast_range_angle,
                                    double v_min_fps, double v_max_fps, int samples,
                                    double velocity_unit_fps) {
-  BurnoutFitResult r;
-  std::vector<double> th, v;
+  std::vector<double> speeds, angles;
   const int n = std::max(samples, 1);
   for (int i = 0; i < n; ++i) {
-    const double vf = n == 1 ? v_min_fps : v_min_fps + (v_max_fps - v_min_fps) * i / (n - 1);
-    const double a = coast_range_angle(vf);
-    if (!std::isfinite(a)) continue;
-    th.push_back(a);
-    v.push_back(vf / velocity_unit_fps);
+    speeds.push_back(n == 1 ? v_min_fps : v_min_fps + (v_max_fps - v_min_fps) * i / (n - 1));
+    angles.push_back(coast_range_angle(speeds.back()));
+  }
+  return fit_burnout_points(speeds, angles, velocity_unit_fps);
+}
+
+BurnoutFitResult fit_burnout_points(const std::vector<double>& speeds_fps,
+                                    const std::vector<double>& theta_rad,
+                                    double velocity_unit_fps) {
+  BurnoutFitResult r;
+  std::vector<double> th, v;
+  for (std::size_t i = 0; i < speeds_fps.size() && i < theta_rad.size(); ++i) {
+    if (!std::isfinite(theta_rad[i])) continue;
+    th.push_back(theta_rad[i]);
+    v.push_back(speeds_fps[i] / velocity_unit_fps);
   }
   r.samples_used = static_cast<int>(th.size());
   if (r.samples_used < 3 || !(velocity_unit_fps > 0.0)) return r;

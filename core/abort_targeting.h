@@ -8,6 +8,7 @@
 
 #include <Eigen/Core>
 #include <functional>
+#include <vector>
 
 #include "core/earth.h"
 
@@ -98,6 +99,9 @@ struct BurnoutFitResult {
   int samples_used = 0;
   bool ok = false;
 };
+// The same least squares over given (burnout speed, coast angle) pairs; non-finite angles skipped.
+BurnoutFitResult fit_burnout_points(const std::vector<double>& speeds_fps,
+                                    const std::vector<double>& theta_rad, double velocity_unit_fps);
 BurnoutFitResult fit_burnout_curve(const std::function<double(double)>& coast_range_angle,
                                    double v_min_fps, double v_max_fps, int samples,
                                    double velocity_unit_fps);

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 
 #include "core/aero.h"
 #include "core/atmosphere.h"
@@ -104,14 +105,10 @@ BurnoutFitDerivation derive_burnout_fit(const AeroTables& aero, const BurnoutCoa
     d.speeds_fps.push_back(n == 1 ? v_min_fps : v_min_fps + (v_max_fps - v_min_fps) * i / (n - 1));
     d.coasts.push_back(fly_burnout_coast(aero, c, d.speeds_fps.back()));
   }
-  // fit_burnout_curve asks for the angle at the same evenly spaced speeds, in order.
-  int next = 0;
-  d.fit = fit_burnout_curve(
-      [&](double) {
-        const BurnoutCoast& k = d.coasts[next++];
-        return k.reached ? k.theta_rad : std::nan("");
-      },
-      v_min_fps, v_max_fps, n, d.velocity_unit_fps);
+  std::vector<double> angles;
+  for (const BurnoutCoast& k : d.coasts)
+    angles.push_back(k.reached ? k.theta_rad : std::numeric_limits<double>::quiet_NaN());
+  d.fit = fit_burnout_points(d.speeds_fps, angles, d.velocity_unit_fps);
   return d;
 }
 
