@@ -60,8 +60,8 @@ AeroOutput aero(const AeroInput& in, const AtmosphereSample& atmosphere, const A
   const Eigen::Vector3d u_z = downrange_axis(r, u_x, v, va);
   o.altitude_rate_fps = v.dot(u_x);
   o.downrange_rate_fps = v.dot(u_z);
-  o.flight_path_angle_rad = std::atan2(o.altitude_rate_fps, o.downrange_rate_fps);
-  o.flight_path_angle_rel_rad = std::atan2(va.dot(u_x), va.dot(u_z));
+  o.air_altitude_rate_fps = va.dot(u_x);
+  o.air_downrange_rate_fps = va.dot(u_z);
 
   // Body air velocity, alpha and beta.
   o.air_velocity_body_fps = in.body_from_platform * va;

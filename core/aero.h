@@ -8,6 +8,7 @@
 // No heap allocation on this path (EOM and AERO run five times per simulated second).
 
 #include <Eigen/Core>
+#include <cmath>
 
 #include "core/vehicle.h"
 
@@ -53,12 +54,18 @@ AeroCoefficients aero_coefficients(const AeroTables& tables, double alpha_deg, d
                                    double airspeed_fps);
 
 struct AeroOutput {
-  double altitude_ft = 0;                // the caller's altitude, passed through
-  double pressure_psf = 0;               // the atmosphere's pressure, passed through
-  double altitude_rate_fps = 0;          // h-dot = V_P . U_XTP
-  double downrange_rate_fps = 0;         // z-dot = V_P . U_ZTP (>= 0)
-  double flight_path_angle_rad = 0;      // gamma, inertial
-  double flight_path_angle_rel_rad = 0;  // gamma_R, of the air-relative velocity
+  double altitude_ft = 0;             // the caller's altitude, passed through
+  double pressure_psf = 0;            // the atmosphere's pressure, passed through
+  double altitude_rate_fps = 0;       // h-dot = V_P . U_XTP
+  double downrange_rate_fps = 0;      // z-dot = V_P . U_ZTP (>= 0)
+  double air_altitude_rate_fps = 0;   // V_A . U_XTP
+  double air_downrange_rate_fps = 0;  // V_A . U_ZTP
+  // gamma, inertial, and gamma_R, of the air-relative velocity: formed when read (the samples
+  // and PBC read them; AERO runs every minor cycle).
+  double flight_path_angle_rad() const { return std::atan2(altitude_rate_fps, downrange_rate_fps); }
+  double flight_path_angle_rel_rad() const {
+    return std::atan2(air_altitude_rate_fps, air_downrange_rate_fps);
+  }
   Eigen::Vector3d air_velocity_platform_fps = Eigen::Vector3d::Zero();  // V_A
   Eigen::Vector3d air_velocity_body_fps = Eigen::Vector3d::Zero();      // V_AB = C_bp V_A
   double airspeed_fps = 0;                                              // V_AB4

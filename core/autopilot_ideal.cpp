@@ -26,6 +26,7 @@ IdealAutopilot::IdealAutopilot(const IdealAutopilotParams& params) : p_(params) 
 void IdealAutopilot::reset() {
   axes_ = {};
   started_ = false;
+  gimbal_start_.reset();
 }
 
 double IdealAutopilot::acc(AccAxisState& a, int ij, int prev, bool residual, bool separated,
@@ -184,7 +185,9 @@ AutopilotOutput IdealAutopilot::step(const Configuration& config, const Autopilo
     return out;
   }
   const GimbalSolution g = solve_gimbals(config.engines, in.thrust_per_engine_lbf, in.mass.cg_ft,
-                                         out.commanded_moment_ftlbf, p_.gimbal);
+                                         out.commanded_moment_ftlbf, p_.gimbal,
+                                         gimbal_start_ ? &*gimbal_start_ : nullptr);
+  gimbal_start_ = g.common();
   out.too_many_engines = g.too_many_engines;
   out.pitch_gimbal_rad = g.pitch_rad;
   out.yaw_gimbal_rad = g.yaw_rad;

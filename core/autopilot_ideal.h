@@ -11,6 +11,7 @@
 // Logic and OCR notes: docs/models/autopilots.md.
 
 #include <array>
+#include <optional>
 
 #include "core/autopilot_io.h"
 #include "core/constants.h"
@@ -88,6 +89,9 @@ class IdealAutopilot {
   IdealAutopilotParams p_;
   std::array<AccAxisState, 3> axes_{};
   bool started_ = false;
+  // The last gimbal solution's common angles, Newton's start for the next (5 Hz apart, they
+  // differ by little).
+  std::optional<GimbalAngles> gimbal_start_;
 };
 
 // M = I alpha with the inertias of `m` (5.7.2, 5.7.3.4), body X, Y, Z; with I_XZ coupling when

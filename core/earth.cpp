@@ -1,5 +1,6 @@
 #include "core/earth.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/constants.h"
@@ -62,12 +63,20 @@ double gravity_magnitude(const EarthModel& earth, double radius_ft) {
   return earth.mu_ft3_s2 / (radius_ft * radius_ft);
 }
 
-double oblate_surface_radius_ft(const EarthModel& earth, double geocentric_latitude_rad) {
-  // r(lat_c) of the meridian ellipse x^2/a^2 + z^2/b^2 = 1: b / sqrt(1 - e^2 cos^2 lat_c).
-  // 5.4.3 calls R_eq "the mean earth radius at the equator": the equatorial radius.
-  const double c = std::cos(geocentric_latitude_rad);
+namespace {
+
+// r(lat_c) of the meridian ellipse x^2/a^2 + z^2/b^2 = 1: b / sqrt(1 - e^2 cos^2 lat_c).
+// 5.4.3 calls R_eq "the mean earth radius at the equator": the equatorial radius.
+double surface_radius_from_cos2(const EarthModel& earth, double cos2_lat) {
   const double f = earth.flattening;
-  return earth.equatorial_radius_ft * (1.0 - f) / std::sqrt(1.0 - f * (2.0 - f) * c * c);
+  return earth.equatorial_radius_ft * (1.0 - f) / std::sqrt(1.0 - f * (2.0 - f) * cos2_lat);
+}
+
+}  // namespace
+
+double oblate_surface_radius_ft(const EarthModel& earth, double geocentric_latitude_rad) {
+  const double c = std::cos(geocentric_latitude_rad);
+  return surface_radius_from_cos2(earth, c * c);
 }
 
 double geocentric_latitude(const Eigen::Vector3d& r, const Eigen::Vector3d& pole_unit) {
@@ -78,7 +87,11 @@ double geocentric_latitude(const Eigen::Vector3d& r, const Eigen::Vector3d& pole
 
 double oblate_altitude_ft(const EarthModel& earth, const Eigen::Vector3d& r_ft,
                           const Eigen::Vector3d& pole_unit) {
-  return r_ft.norm() - oblate_surface_radius_ft(earth, geocentric_latitude(r_ft, pole_unit));
+  // cos^2 lat_c = 1 - (r . pole)^2 / r^2, without the latitude itself (every minor cycle).
+  const double r2 = r_ft.squaredNorm();
+  if (!(r2 > 0)) return -surface_radius_from_cos2(earth, 1.0);
+  const double z = r_ft.dot(pole_unit);
+  return std::sqrt(r2) - surface_radius_from_cos2(earth, std::max(0.0, 1.0 - z * z / r2));
 }
 
 double wrap_pi(double angle_rad) {

@@ -85,7 +85,17 @@ Eigen::Matrix3d platform_to_body(const EulerAngles& e) {
   // platform is row 1: [cos psi cos theta, sin psi, -cos psi sin theta], so theta > 0 tilts the
   // nose from X_P toward -Z_P ("nose up" from the downrange-flying attitude theta = -pi/2), and
   // Table V's negative pitch angles pitch the vehicle over toward downrange +Z_P.
-  return rot1(e.phi_rad) * rot3(e.psi_rad) * rot2(e.theta_rad);
+  // rot1(phi) rot3(psi) rot2(theta) multiplied out (the general 3x3 products cost as much as
+  // the trigonometry, and this runs every minor cycle).
+  const double st = std::sin(e.theta_rad), ct = std::cos(e.theta_rad);
+  const double sp = std::sin(e.psi_rad), cp = std::cos(e.psi_rad);
+  const double sf = std::sin(e.phi_rad), cf = std::cos(e.phi_rad);
+  const double sp_ct = sp * ct, sp_st = sp * st;
+  Eigen::Matrix3d m;
+  m << cp * ct, sp, -cp * st,                               //
+      sf * st - cf * sp_ct, cf * cp, cf * sp_st + sf * ct,  //
+      sf * sp_ct + cf * st, -sf * cp, cf * ct - sf * sp_st;
+  return m;
 }
 
 Eigen::Matrix3d body_to_platform(const EulerAngles& e) {

@@ -1,6 +1,7 @@
 // AUTOPI engine gimbal model (5.7.3.4.1-5.7.3.4.4) and AUTOP2's thrust-through-CG bias (5.8.1).
 #include "core/gimbal.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -31,13 +32,70 @@ double solve_sin_cos(double a, double b, double c, bool& unreachable) {
 }
 
 // Per-engine geometry relative to the CG.
+// Filled for the engines present only (no initializers: this runs every minor cycle).
 struct Arm {
-  double t = 0;  // thrust T_i
-  double d = 0;  // X_CG - x_i: the lever arm behind the CG ("X_cg" of 5.7.3.4)
-  double y = 0;  // y_i - Y_CG
-  double z = 0;  // z_i - Z_CG
-  int s = 0;     // roll sign
+  double t;  // thrust T_i
+  double d;  // X_CG - x_i: the lever arm behind the CG ("X_cg" of 5.7.3.4)
+  double y;  // y_i - Y_CG
+  double z;  // z_i - Z_CG
+  int s;     // roll sign
 };
+
+// Thrust-weighted lever arms of each roll-sign group g = s + 1 (s = -1, 0, +1): the moment
+// equations depend on the engines only through these sums.
+struct GroupSums {
+  std::array<double, 3> ty{}, tz{}, td{};  // sum T y', sum T z', sum T d per group
+  double sum_d = 0, sum_z = 0;             // over all engines
+};
+
+// Newton's method on the three moment equations of the header (the pitch of group g is
+// bP + s bR). Returns the iterations taken, 0 when it did not converge.
+int solve_newton(const GroupSums& g, const Eigen::Vector3d& m, const GimbalOptions& o, double& bp,
+                 double& by, double& br) {
+  for (int k = 1; k <= o.newton_iterations; ++k) {
+    const double sp = std::sin(bp), cp = std::cos(bp);
+    const double sy = std::sin(by), cy = std::cos(by);
+    const double sr = std::sin(br), cr = std::cos(br);
+    // sin and cos of bP - bR, bP, bP + bR by the angle sums.
+    const double sn[3] = {sp * cr - cp * sr, sp, sp * cr + cp * sr};
+    const double cs[3] = {cp * cr + sp * sr, cp, cp * cr - sp * sr};
+    double py = 0, cyy = 0, pyg = 0, cyg = 0, zc = 0, w = 0, wg = 0;
+    for (int i = 0; i < 3; ++i) {
+      const double s = i - 1;
+      const double a = g.ty[i] * sn[i], b = g.ty[i] * cs[i];
+      const double zci = g.tz[i] * cs[i] - g.td[i] * sn[i];
+      const double wi = -g.tz[i] * sn[i] - g.td[i] * cs[i];
+      py += a;
+      cyy += b;
+      pyg += s * a;
+      cyg += s * b;
+      zc += zci;
+      w += wi;
+      wg += s * wi;
+    }
+    const Eigen::Vector3d residual(-cy * py - sy * g.sum_z - m.x(), cy * zc - m.y(),
+                                   -sy * g.sum_d - cy * cyy - m.z());
+    Eigen::Matrix3d jac;                                  // rows M_X, M_Y, M_Z; columns bP, bY, bR
+    jac << -cy * cyy, sy * py - cy * g.sum_z, -cy * cyg,  //
+        cy * w, -sy * zc, cy * wg,                        //
+        cy * py, -cy * g.sum_d + sy * cyy, cy * pyg;
+    // Cramer's rule by the adjugate: J^-1 = adj(J) / det J, with the cofactors as cross
+    // products of the columns.
+    const Eigen::Vector3d c0 = jac.col(1).cross(jac.col(2)), c1 = jac.col(2).cross(jac.col(0)),
+                          c2 = jac.col(0).cross(jac.col(1));
+    const double det = jac.col(0).dot(c0);
+    // Singular against the columns' scale (|det| = product of the norms for orthogonal ones).
+    if (!(std::abs(det) > 1e-12 * jac.col(0).norm() * c0.norm())) return 0;
+    const Eigen::Vector3d step =
+        Eigen::Vector3d(c0.dot(residual), c1.dot(residual), c2.dot(residual)) / det;
+    bp -= step.x();
+    by -= step.y();
+    br -= step.z();
+    if (!std::isfinite(bp + by + br)) return 0;
+    if (step.cwiseAbs().maxCoeff() <= o.newton_step_rad) return k;
+  }
+  return 0;
+}
 
 }  // namespace
 
@@ -48,7 +106,7 @@ int roll_sign(const Eigen::Vector3d& engine_position_ft) {
 
 GimbalSolution solve_gimbals(const EngineSet& engines, std::span<const double> thrust_lbf,
                              const Eigen::Vector3d& cg_ft, const Eigen::Vector3d& moment_ftlbf,
-                             const GimbalOptions& options) {
+                             const GimbalOptions& options, const GimbalAngles* start) {
   GimbalSolution out;
   const int n = engines.count();
   if (n > kMaxEngines) {
@@ -56,8 +114,9 @@ GimbalSolution solve_gimbals(const EngineSet& engines, std::span<const double> t
     return out;
   }
   out.count = n;
-  std::array<Arm, kMaxEngines> arm{};
+  std::array<Arm, kMaxEngines> arm;
   double total = 0, sum_d = 0, sum_z = 0;
+  GroupSums g;
   for (int i = 0; i < n; ++i) {
     const Eigen::Vector3d& p = engines.positions_ft[static_cast<std::size_t>(i)];
     Arm& a = arm[static_cast<std::size_t>(i)];
@@ -69,21 +128,39 @@ GimbalSolution solve_gimbals(const EngineSet& engines, std::span<const double> t
     total += a.t;
     sum_d += a.t * a.d;
     sum_z += a.t * a.z;
+    const auto k = static_cast<std::size_t>(a.s + 1);
+    g.ty[k] += a.t * a.y;
+    g.tz[k] += a.t * a.z;
+    g.td[k] += a.t * a.d;
   }
   if (!(total > 0)) return out;
 
+  double bp = 0, by = 0, br = 0;
+  if (start && options.iterations > 1 && options.yaw_factor == 1.0) {
+    g.sum_d = sum_d;
+    g.sum_z = sum_z;
+    bp = start->pitch_rad;
+    by = start->yaw_rad;
+    br = start->roll_rad;
+    out.newton_iterations = solve_newton(g, moment_ftlbf, options, bp, by, br);
+    // The sweeps' branch: every angle within a quarter turn (a Newton step can leave it only
+    // for a moment at the edge of what the thrust can give).
+    constexpr double kQuarter = 1.5707963267948966;
+    if (std::abs(bp) >= kQuarter || std::abs(by) >= kQuarter || std::abs(br) >= kQuarter)
+      out.newton_iterations = 0;
+    if (out.newton_iterations == 0) bp = by = br = 0;
+  }
   const double mx = moment_ftlbf.x(), my = moment_ftlbf.y(), mz = moment_ftlbf.z();
   // The roll sums of 5.7.3.4.3 below do not depend on the angles: formed once, not per sweep.
   // Y1 = sum_{s != 0} T y', Y0 = sum_{s = 0} T y', Ys = sum T s y' (see the roll step).
   double y1 = 0, y0 = 0, ys = 0;
-  for (int i = 0; i < n; ++i) {
+  for (int i = 0; i < n && out.newton_iterations == 0; ++i) {
     const Arm& e = arm[static_cast<std::size_t>(i)];
     (e.s != 0 ? y1 : y0) += e.t * e.y;
     ys += e.t * e.s * e.y;
   }
-  double bp = 0, by = 0, br = 0;
   double cy = std::cos(by);  // cos bY of the latest yaw angle, carried from sweep to sweep
-  const int sweeps = std::max(1, options.iterations);
+  const int sweeps = out.newton_iterations > 0 ? 0 : std::max(1, options.iterations);
   for (int k = 0; k < sweeps; ++k) {
     out.moment_unreachable = {};
     const double bp_old = bp, by_old = by, br_old = br;

@@ -44,6 +44,21 @@ struct GimbalOptions {
   // 1: the ACC gain logic (5.7.3.3) already absorbs any shortfall in achieved acceleration, and
   // the model should produce the moment it is asked for.
   double yaw_factor = 1.0;
+  // With a starting point (solve_gimbals' `start`), the coupled three-axis equations are solved
+  // by Newton's method instead: from the last minor cycle's angles it converges in about two
+  // iterations, where the sweeps need ~4 with three arcsines and arctangents each. It stops
+  // once no angle moves by more than newton_step_rad (the error left is then of the order of its
+  // square, < 1e-13 rad) and falls back to the sweeps after newton_iterations, for a singular
+  // Jacobian, or when the moment cannot be reached exactly (the sweeps clamp and report that).
+  int newton_iterations = 6;
+  double newton_step_rad = 1e-7;
+};
+
+// The common angles of a previous solution: Newton's starting point.
+struct GimbalAngles {
+  double pitch_rad = 0;
+  double yaw_rad = 0;
+  double roll_rad = 0;
 };
 
 struct GimbalSolution {
@@ -59,15 +74,20 @@ struct GimbalSolution {
   // the arcsine argument was clamped to +-1. Index 0 roll (X), 1 pitch (Y), 2 yaw (Z).
   std::array<bool, 3> moment_unreachable{};
   bool too_many_engines = false;  // count() > kMaxEngines: nothing computed, angles zero
+  int newton_iterations = 0;      // Newton iterations that solved it; 0: solved by the sweeps
+  GimbalAngles common() const { return {pitch_common_rad, yaw_common_rad, roll_differential_rad}; }
 };
 
 // Gimbal angles for the body moment `moment_ftlbf` (M_X, M_Y, M_Z about the CG). thrust_lbf
 // holds each engine's thrust T_i (engines.count() entries; a missing entry counts as 0). Angles
 // are limited to +-engines.gimbal_limit_rad (no limit when that is <= 0). Total thrust <= 0
-// gives zero angles.
+// gives zero angles. `start` (optional): the previous solution's common angles, for Newton's
+// method (used only with options.iterations > 1 and yaw_factor == 1, i.e. when the converged
+// solution of the coupled equations is asked for).
 GimbalSolution solve_gimbals(const EngineSet& engines, std::span<const double> thrust_lbf,
                              const Eigen::Vector3d& cg_ft, const Eigen::Vector3d& moment_ftlbf,
-                             const GimbalOptions& options = {});
+                             const GimbalOptions& options = {},
+                             const GimbalAngles* start = nullptr);
 
 // The common gimbal angles that point the cluster's resultant thrust line through the CG (zero
 // moment): pitch atan2(sum T_i (z_i - Z_CG), sum T_i d_i), yaw -atan2(sum T_i (y_i - Y_CG),

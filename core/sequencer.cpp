@@ -469,8 +469,8 @@ struct Simulation::Impl {
     x.altitude_rate_fps = a.altitude_rate_fps;
     x.inertial_velocity_fps = s.velocity_fps.norm();
     x.relative_velocity_fps = a.airspeed_fps;
-    x.inertial_flight_path_rad = a.flight_path_angle_rad;
-    x.relative_flight_path_rad = a.flight_path_angle_rel_rad;
+    x.inertial_flight_path_rad = a.flight_path_angle_rad();
+    x.relative_flight_path_rad = a.flight_path_angle_rel_rad();
     const GeocentricPosition g =
         geocentric_from_inertial(init.tip.transpose() * s.position_ft, sc.earth.rotation_rad_s, t);
     x.lat_rad = g.latitude_rad;
@@ -504,7 +504,7 @@ struct Simulation::Impl {
     x.range_to_site_nmi = range_to_site_nmi();
     const DisplayAngles d = display_angles(s.position_ft, a.air_velocity_platform_fps, init.w_ep,
                                            platform_to_body(s.euler), site_platform(),
-                                           a.flight_path_angle_rel_rad, a.beta_rad);
+                                           a.flight_path_angle_rel_rad(), a.beta_rad);
     x.compass_heading_rad = d.compass_heading_rad;
     x.range_heading_rad = d.range_heading_rad;
     x.bank_rad = d.bank_rad;
@@ -743,7 +743,7 @@ struct Simulation::Impl {
       pi.r_p_ft = s.position_ft;
       pi.v_a_p_fps = env.aero.air_velocity_platform_fps;
       pi.alpha_rad = env.aero.alpha_rad;
-      pi.gamma_r_rad = env.aero.flight_path_angle_rel_rad;
+      pi.gamma_r_rad = env.aero.flight_path_angle_rel_rad();
       pi.normal_load_g = normal_load_g();
       pbc_cmd = post_burnout_control(pc, pi);
       cmd.attitude = pbc_cmd.attitude;

@@ -162,19 +162,19 @@ TEST(Aero, InertialFlightPathAngle) {
   AeroOutput o = aero(in, simple_air(), t, MassPoint{});
   EXPECT_NEAR(o.altitude_rate_fps, 500, 1e-9);
   EXPECT_NEAR(o.downrange_rate_fps, 866.0254038, 1e-6);
-  EXPECT_NEAR(o.flight_path_angle_rad * kRadToDeg, 30.0, 1e-9);
+  EXPECT_NEAR(o.flight_path_angle_rad() * kRadToDeg, 30.0, 1e-9);
   // A cross-range component is part of the horizontal (downrange) speed in the thrust plane.
   in.velocity_platform_fps = Eigen::Vector3d(500, 300, 800);
   o = aero(in, simple_air(), t, MassPoint{});
   EXPECT_NEAR(o.downrange_rate_fps, std::hypot(300.0, 800.0), 1e-9);
-  EXPECT_NEAR(o.flight_path_angle_rad, std::atan2(500.0, std::hypot(300.0, 800.0)), 1e-12);
+  EXPECT_NEAR(o.flight_path_angle_rad(), std::atan2(500.0, std::hypot(300.0, 800.0)), 1e-12);
   // Straight up, and at rest: defined, not NaN.
   in.velocity_platform_fps = Eigen::Vector3d(100, 0, 0);
   o = aero(in, simple_air(), t, MassPoint{});
-  EXPECT_NEAR(o.flight_path_angle_rad * kRadToDeg, 90.0, 1e-9);
+  EXPECT_NEAR(o.flight_path_angle_rad() * kRadToDeg, 90.0, 1e-9);
   in.velocity_platform_fps = Eigen::Vector3d::Zero();
   o = aero(in, simple_air(), t, MassPoint{});
-  EXPECT_DOUBLE_EQ(o.flight_path_angle_rad, 0.0);
+  EXPECT_DOUBLE_EQ(o.flight_path_angle_rad(), 0.0);
   EXPECT_FALSE(std::isnan(o.force_body_lbf.norm()) || std::isnan(o.moment_body_ftlbf.norm()));
 }
 
@@ -188,8 +188,8 @@ TEST(Aero, RelativeFlightPathAngleRemovesEarthRotation) {
   in.velocity_platform_fps = Eigen::Vector3d(1000, 0, 3000);
   in.earth_rate_platform_rad_s = Eigen::Vector3d(0, -7.2921159e-5, 0);
   const AeroOutput o = aero(in, simple_air(), t, MassPoint{});
-  EXPECT_NEAR(o.flight_path_angle_rad * kRadToDeg, 18.434949, 1e-6);
-  EXPECT_NEAR(o.flight_path_angle_rel_rad * kRadToDeg, 34.152589, 1e-6);
+  EXPECT_NEAR(o.flight_path_angle_rad() * kRadToDeg, 18.434949, 1e-6);
+  EXPECT_NEAR(o.flight_path_angle_rel_rad() * kRadToDeg, 34.152589, 1e-6);
   EXPECT_NEAR(o.air_velocity_platform_fps.z(), 3000 - 1525.922359, 1e-6);
   EXPECT_NEAR(o.air_velocity_platform_fps.x(), 1000, 1e-9);
 }

@@ -188,6 +188,14 @@ TEST(Euler, ZeroIsPlatformAndSignsFollowSection541) {
   EXPECT_LT((body_to_platform(e) - platform_to_body(e).transpose()).norm(), 1e-15);
 }
 
+TEST(Euler, ClosedFormIsTheRotationSequence) {
+  // platform_to_body multiplies out rot1(phi) rot3(psi) rot2(theta) (5.4.1) by hand.
+  for (const EulerAngles e :
+       {EulerAngles{0.4, -0.3, 2.0}, EulerAngles{-1.56, 0.2, -3.0}, EulerAngles{2.9, 1.5, 0.7}})
+    EXPECT_LT((platform_to_body(e) - rot1(e.phi_rad) * rot3(e.psi_rad) * rot2(e.theta_rad)).norm(),
+              1e-15);
+}
+
 TEST(Euler, PucExtractionFormulasOfSection593) {
   // sin psi = C(1,2), -tan theta = C(1,3)/C(1,1), -tan phi = C(3,2)/C(2,2), 1-based.
   const EulerAngles e{0.7, 0.4, -0.9};

@@ -163,6 +163,74 @@ TEST(GimbalModel, SeedSinglePassIsFirstOrderAccurate) {
   EXPECT_LT((full - cmd).norm(), 1e-6 * (one - cmd).norm());
 }
 
+TEST(GimbalModel, NewtonFromTheLastSolutionMatchesTheSweeps) {
+  // The autopilot passes the last minor cycle's angles: Newton's method from there must reach
+  // the sweeps' solution (to their 1e-8 rad tolerance) and give the moment more exactly.
+  struct Setup {
+    const Configuration* config;
+    double weight_lb, pressure_psf;
+    Eigen::Vector3d moment;
+  };
+  const Setup setups[] = {{&builtin().mated, 120000, 1000, {3e6, -2e7, 3e7}},
+                          {&builtin().orbiter, 30000, 0, {4e5, 6e6, -6e6}}};
+  for (const Setup& st : setups) {
+    const EngineSet& e = st.config->engines;
+    Eigen::Vector3d cg = st.config->mass.at(st.weight_lb).cg_ft;
+    cg.y() = 0.3;
+    const std::vector<double> t = thrusts(e, st.pressure_psf);
+    const GimbalSolution sweeps = solve_gimbals(e, t, cg, st.moment);
+    EXPECT_EQ(sweeps.newton_iterations, 0);
+    // Five minor cycles' worth of change in each angle.
+    const GimbalAngles start{sweeps.pitch_common_rad + 2e-3, sweeps.yaw_common_rad - 1e-3,
+                             sweeps.roll_differential_rad + 5e-4};
+    const GimbalSolution newton = solve_gimbals(e, t, cg, st.moment, {}, &start);
+    EXPECT_GE(newton.newton_iterations, 2);  // the first step is ~2e-3 rad, the second not final
+    EXPECT_LE(newton.newton_iterations, 4);
+    EXPECT_NEAR(newton.pitch_common_rad, sweeps.pitch_common_rad, 1e-8);
+    EXPECT_NEAR(newton.yaw_common_rad, sweeps.yaw_common_rad, 1e-8);
+    EXPECT_NEAR(newton.roll_differential_rad, sweeps.roll_differential_rad, 1e-8);
+    const double residual =
+        (actual_moment(e, st.pressure_psf, cg, newton) - st.moment).norm() / st.moment.norm();
+    const double sweeps_residual =
+        (actual_moment(e, st.pressure_psf, cg, sweeps) - st.moment).norm() / st.moment.norm();
+    EXPECT_LT(residual, 1e-11);
+    EXPECT_LE(residual, sweeps_residual + 1e-15);
+  }
+}
+
+TEST(GimbalModel, NewtonFallsBackWhereTheMomentCannotBeReached) {
+  // No exact solution: Newton cannot converge, and the sweeps' clamped answer and flags stand.
+  const Configuration& c = builtin().orbiter;
+  const Eigen::Vector3d cg = c.mass.at(30000).cg_ft;
+  const std::vector<double> t = thrusts(c.engines, 0.0);
+  const Eigen::Vector3d cmd(0, 2 * (t[0] + t[1]) * cg.x(), 0);
+  const GimbalAngles start{-0.5, 0, 0};
+  const GimbalSolution with = solve_gimbals(c.engines, t, cg, cmd, {}, &start);
+  const GimbalSolution without = solve_gimbals(c.engines, t, cg, cmd);
+  EXPECT_EQ(with.newton_iterations, 0);
+  EXPECT_TRUE(with.moment_unreachable[1]);
+  EXPECT_EQ(with.pitch_common_rad, without.pitch_common_rad);
+  EXPECT_EQ(with.pitch_rad, without.pitch_rad);
+}
+
+TEST(GimbalModel, TheSeedPassAndTheYawFactorIgnoreTheStart) {
+  // Both ask for the sweeps' own answer (not the exact solution): a start changes nothing.
+  const Configuration& c = builtin().orbiter;
+  const Eigen::Vector3d cg = c.mass.at(30000).cg_ft;
+  const std::vector<double> t = thrusts(c.engines, 0.0);
+  const Eigen::Vector3d cmd(4e5, 6e6, -6e6);
+  const GimbalAngles start{-0.05, 0.05, 0.01};
+  GimbalOptions seed;
+  seed.iterations = 1;
+  GimbalOptions under;
+  under.yaw_factor = 0.95;
+  for (const GimbalOptions& o : {seed, under}) {
+    const GimbalSolution with = solve_gimbals(c.engines, t, cg, cmd, o, &start);
+    EXPECT_EQ(with.newton_iterations, 0);
+    EXPECT_EQ(with.yaw_rad, solve_gimbals(c.engines, t, cg, cmd, o).yaw_rad);
+  }
+}
+
 TEST(GimbalModel, SaturationAtTheGimbalLimitIsReported) {
   const Configuration& c = builtin().orbiter;
   const Eigen::Vector3d cg = c.mass.at(30000).cg_ft;
