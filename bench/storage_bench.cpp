@@ -1,7 +1,8 @@
 // Google Benchmark of the run archive: samples written through the real storage::Store (its
 // writer thread, batched transactions, prepared statements) into a real SQLite file in a
-// temporary directory. Each iteration queues a batch of real nominal-run samples (the JSON text
-// the server stores) and waits for the commit, so the rate is samples committed per second.
+// temporary directory. Each iteration queues a batch of real nominal-run samples (lass::Sample,
+// as RunManager passes them; add_sample packs them and the writer stores them in blocks) and
+// waits for the commit, so the rate is samples committed per second.
 #include <benchmark/benchmark.h>
 #include <unistd.h>
 
@@ -18,14 +19,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// The JSON text of every sample of the nominal run, as RunManager stores it.
-const std::vector<std::pair<double, std::string>>& nominal_samples() {
-  static const std::vector<std::pair<double, std::string>> rows = [] {
+// Every sample of the nominal run.
+const std::vector<lass::Sample>& nominal_samples() {
+  static const std::vector<lass::Sample> rows = [] {
     const auto sc = lass::api::scenario_from_json(nlohmann::json::object(), "bench");
-    const lass::SimulationResult r = lass::simulate(sc.vehicle, sc.scenario);
-    std::vector<std::pair<double, std::string>> out;
-    for (const auto& s : r.samples) out.emplace_back(s.t_s, lass::api::sample_to_json(s).dump());
-    return out;
+    return lass::simulate(sc.vehicle, sc.scenario).samples;
   }();
   return rows;
 }
@@ -42,14 +40,21 @@ void BM_StoreSamples(benchmark::State& state) {
     std::int64_t seq = 0;
     for (auto _ : state) {
       for (std::int64_t i = 0; i < batch; ++i, ++seq) {
-        const auto& [t, data] = rows[static_cast<std::size_t>(seq) % rows.size()];
-        store.add_sample(run, seq, t, data);
+        store.add_sample(run, seq, rows[static_cast<std::size_t>(seq) % rows.size()]);
       }
       store.flush();
     }
     state.SetItemsProcessed(state.iterations() * batch);
-    state.counters["sample_bytes"] = static_cast<double>(rows.front().second.size());
+    // What one sample costs on disk: the archive's size over the samples stored.
+    store.flush();
+    state.counters["json_bytes"] =
+        static_cast<double>(lass::api::sample_to_json(rows.front()).dump().size());
   }
+  std::uintmax_t bytes = 0;
+  for (const auto& f : fs::directory_iterator(dir))
+    if (f.is_regular_file()) bytes += f.file_size();
+  state.counters["disk_bytes_per_sample"] =
+      static_cast<double>(bytes) / static_cast<double>(state.iterations() * batch);
   fs::remove_all(dir);
 }
 // UseRealTime: the commits happen on the store's writer thread.

@@ -155,8 +155,7 @@ struct Fixture {
     const std::int64_t id =
         to.create_run(run->label, run->scenario_json, run->scenario_hash, run->code_version);
     to.mark_running(id);
-    for (const auto& s : from.samples(1, -1e300, 1e300, -1, -1))
-      to.add_sample(id, s.seq, s.t_s, s.data);
+    for (const auto& s : from.samples(1, -1e300, 1e300, -1, -1)) to.add_sample(id, s);
     for (const auto& e : from.events(1)) to.add_event(id, e.seq, e.t_s, e.data);
     to.finish_run(id, run->status, run->result_json, run->error);
     to.flush();

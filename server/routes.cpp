@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <set>
 #include <sstream>
@@ -739,10 +740,28 @@ Response Routes::get_samples(const Request& req, std::int64_t id) {
     fields = api::sample_keys();
   }
   const double from_s = query_number(t, "from_s", -1e300), to_s = query_number(t, "to_s", 1e300);
-  auto pick = [&](const json& data) {
+  // Where each of `fields` is in a sample's layout (-1: absent), found once per layout.
+  std::shared_ptr<const storage::SampleLayout> layout;
+  std::vector<int> where;
+  auto fields_of = [&](const storage::StoredSample& s) -> const std::vector<int>& {
+    if (s.layout != layout) {
+      layout = s.layout;
+      where.clear();
+      for (const auto& k : fields) where.push_back(layout->find(k));
+    }
+    return where;
+  };
+  // A numeric field's value; NaN for text and for null (a non-finite number is null in JSON).
+  auto number_at = [](const storage::StoredSample& s, int f) {
+    if (f < 0 || s.type(f) != storage::FieldType::kNumber || !std::isfinite(s.number(f)))
+      return std::numeric_limits<double>::quiet_NaN();
+    return s.number(f);
+  };
+  auto pick = [&](const storage::StoredSample& s) {
     json o = json::object();
-    for (const auto& k : fields)
-      if (data.contains(k)) o[k] = data[k];
+    const auto& at = fields_of(s);
+    for (std::size_t i = 0; i < fields.size(); ++i)
+      if (at[i] >= 0) o[fields[i]] = s.value(at[i]);
     return o;
   };
 
@@ -751,13 +770,21 @@ Response Routes::get_samples(const Request& req, std::int64_t id) {
     std::string out;
     for (std::size_t i = 0; i < fields.size(); ++i) out += (i ? "," : "") + fields[i];
     out += '\n';
-    for (const auto& row : store_.samples(id, from_s, to_s, -1, -1)) {
-      const json d = json::parse(row.data);
+    for (const auto& smp : store_.samples(id, from_s, to_s, -1, -1)) {
+      const auto& at = fields_of(smp);
       for (std::size_t i = 0; i < fields.size(); ++i) {
         if (i) out += ',';
-        const auto it = d.find(fields[i]);
-        if (it == d.end() || it->is_null()) continue;
-        out += it->is_number() ? format_number(it->get<double>()) : it->get<std::string>();
+        const int f = at[i];
+        if (f < 0) continue;
+        if (smp.type(f) == storage::FieldType::kNumber) {
+          if (std::isfinite(smp.number(f))) out += format_number(smp.number(f));
+        } else if (smp.type(f) == storage::FieldType::kText) {
+          out += smp.text(f);
+        } else if (const json v = smp.value(f); !v.is_null()) {  // a v1 archive's other value
+          out += v.is_number()   ? format_number(v.get<double>())
+                 : v.is_string() ? v.get<std::string>()
+                                 : v.dump();
+        }
       }
       out += '\n';
     }
@@ -783,15 +810,15 @@ Response Routes::get_samples(const Request& req, std::int64_t id) {
       };
       std::vector<Acc> acc(static_cast<std::size_t>(n));
       for (const auto& row : rows) {
-        const json d = json::parse(row.data);
+        const auto& at = fields_of(row);
         auto b = static_cast<std::size_t>(
             std::clamp(static_cast<int>(std::floor((row.t_s - t0) / width)), 0, n - 1));
         Acc& a = acc[b];
         ++a.count;
-        for (const auto& k : fields) {
-          const auto it = d.find(k);
-          if (it == d.end() || !it->is_number()) continue;
-          const double v = it->get<double>();
+        for (std::size_t i = 0; i < fields.size(); ++i) {
+          const double v = number_at(row, at[i]);
+          if (std::isnan(v)) continue;
+          const std::string& k = fields[i];
           if (!a.min.count(k)) {
             a.min[k] = a.max[k] = v;
             a.sum[k] = 0;
@@ -830,7 +857,7 @@ Response Routes::get_samples(const Request& req, std::int64_t id) {
       next = make_cursor("after", rows[i].seq);
       break;
     }
-    samples.push_back(pick(json::parse(rows[i].data)));
+    samples.push_back(pick(rows[i]));
   }
   return json_response(http::status::ok, {{"samples", samples}, {"next", next}});
 }

@@ -124,9 +124,9 @@ void RunManager::execute(Job& job) {
         throw std::runtime_error("injected fault: worker-throw-at-t=" +
                                  json(faults_.worker_throw_at_t_s).dump());
       json data = api::sample_to_json(s);
-      std::string text = data.dump();  // once, for the archive and the WebSocket frame
+      const std::string text = data.dump();  // once, for the WebSocket frame
       channel->append(make_sample_frame(sample_seq, std::move(data), text));
-      store_.add_sample(id, sample_seq, s.t_s, std::move(text));
+      store_.add_sample(id, sample_seq, s);  // packed, not the JSON text
       ++sample_seq;
     };
     sim.on_event = [&](const Event& e) {

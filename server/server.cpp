@@ -112,7 +112,7 @@ class WsSession : public Listener, public std::enable_shared_from_this<WsSession
       if (j < events.size() && (i == samples.size() || events[j].t_s <= samples[i].t_s)) {
         ch->append(make_event_frame(json::parse(events[j++].data)));
       } else {
-        ch->append(make_sample_frame(samples[i].seq, json::parse(samples[i].data)));
+        ch->append(make_sample_frame(samples[i].seq, samples[i].to_json()));
         ++i;
       }
     }

@@ -98,6 +98,11 @@ void Statement::bind_text_static(int k, std::string_view v) {
     fail(db_, "bind");
 }
 
+void Statement::bind_blob_static(int k, std::string_view v) {
+  if (sqlite3_bind_blob(stmt_, k, v.data(), static_cast<int>(v.size()), SQLITE_STATIC) != SQLITE_OK)
+    fail(db_, "bind");
+}
+
 bool Statement::step() {
   const int rc = sqlite3_step(stmt_);
   if (rc == SQLITE_ROW) return true;
@@ -124,6 +129,13 @@ std::string Statement::text_at(int col) const {
   return p ? std::string(reinterpret_cast<const char*>(p),
                          static_cast<std::size_t>(sqlite3_column_bytes(stmt_, col)))
            : std::string();
+}
+
+std::string_view Statement::blob_at(int col) const {
+  const void* p = sqlite3_column_blob(stmt_, col);
+  return p ? std::string_view(static_cast<const char*>(p),
+                              static_cast<std::size_t>(sqlite3_column_bytes(stmt_, col)))
+           : std::string_view();
 }
 
 }  // namespace lass::storage

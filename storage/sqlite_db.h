@@ -60,11 +60,14 @@ class Statement {
   void bind_real(int k, double v);
   // Not copied: `v` must outlive the statement's step()s.
   void bind_text_static(int k, std::string_view v);
+  void bind_blob_static(int k, std::string_view v);
   bool step();  // true while a row is available
   void run();   // steps to completion
   std::int64_t int_at(int col) const;
   double real_at(int col) const;
   std::string text_at(int col) const;
+  // Valid until the next step() or reset.
+  std::string_view blob_at(int col) const;
   bool null_at(int col) const;
 
  private:

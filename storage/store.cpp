@@ -123,6 +123,7 @@ class Store::ReaderLease {
     store_.release_reader(std::move(conn_));
   }
   Connection* operator->() { return conn_.get(); }
+  Connection& operator*() { return *conn_; }
 
  private:
   Store& store_;
@@ -197,6 +198,8 @@ void Store::open_writer() {
   }
   writer_db_ = std::move(db);
   writer_opened_ = true;
+  layout_ids_.clear();  // ids are looked up again on the new connection
+  last_layout_.reset();
 }
 
 Store::~Store() {
@@ -255,30 +258,103 @@ void Store::enqueue(Op op) {
   cv_.notify_one();
 }
 
+// The writer's id of a layout, inserted into sample_layouts when new (in the batch's transaction).
+std::int64_t Store::writer_layout_id(const std::shared_ptr<const SampleLayout>& layout) {
+  if (layout == last_layout_) return last_layout_id_;
+  const std::string& key = layout->fields_json();
+  auto it = layout_ids_.find(key);
+  if (it == layout_ids_.end()) it = layout_ids_.emplace(key, layout_id(*writer_db_, key)).first;
+  last_layout_ = layout;
+  last_layout_id_ = it->second;
+  return it->second;
+}
+
 // One transaction for the batch; each op's error (nullopt: committed). A statement error that
-// leaves the transaction open costs that write only; one that ends it (a full disk, I/O error,
-// read-only file may roll the whole transaction back), or a failed BEGIN or COMMIT, costs all.
+// leaves the transaction open costs that write only (for a block of samples, the block's); one that
+// ends it (a full disk, I/O error, read-only file may roll the whole transaction back), or a failed
+// BEGIN or COMMIT, costs all. Samples are held per run and written as blocks: when a run's block is
+// full, its seq or layout changes, and before any other write (which may read them, as finish_run
+// reads run_write_failed, or delete them).
 std::vector<std::optional<Store::OpError>> Store::commit(std::vector<Op>& batch) {
   std::vector<std::optional<OpError>> errors(batch.size());
   std::optional<OpError> whole;
+  auto failed = [&](const StorageError& e, const std::size_t* ops, std::size_t n) {
+    const OpError err{e.what(), e.code()};
+    if (sqlite3_get_autocommit(writer_db_->handle())) {
+      whole = err;
+      return;
+    }
+    // Those writes only; storage failures are logged once per outage (writer_loop).
+    if (!storage_failure(e.code())) std::cerr << "lass storage: " << e.what() << "\n";
+    for (std::size_t k = 0; k < n; ++k) {
+      errors[ops[k]] = err;
+      // Noted now, so that a final state later in this batch already sees it.
+      const Op& op = batch[ops[k]];
+      if (op.run_id != 0 && !op.retry) note_lost(op.run_id, e.code());
+    }
+  };
+  struct OpenBlock {
+    BlockWriter block;
+    std::int64_t layout_id = 0;
+    std::vector<std::size_t> ops;
+  };
+  std::map<std::int64_t, OpenBlock> open;  // by run
+  auto write_block = [&](std::int64_t run, OpenBlock& b) {
+    if (b.block.count() == 0) return;
+    try {
+      const std::string& data = b.block.data();
+      auto& st = writer_db_->prepare(kInsertBlock);
+      st.bind_int(1, run);
+      st.bind_int(2, b.block.first_seq());
+      st.bind_int(3, b.block.last_seq());
+      st.bind_real(4, b.block.t_min());
+      st.bind_real(5, b.block.t_max());
+      st.bind_int(6, b.layout_id);
+      st.bind_blob_static(7, data);
+      st.run();
+    } catch (const StorageError& e) {
+      failed(e, b.ops.data(), b.ops.size());
+    }
+    b.block.clear();
+    b.ops.clear();
+  };
+  auto write_all = [&] {
+    for (auto& [run, b] : open)
+      if (!whole) write_block(run, b);
+  };
   try {
     if (!writer_db_) open_writer();
     writer_db_->exec("BEGIN IMMEDIATE");
     for (std::size_t i = 0; i < batch.size() && !whole; ++i) {
-      try {
-        batch[i].apply(*writer_db_);
-      } catch (const StorageError& e) {
-        errors[i] = OpError{e.what(), e.code()};
-        if (sqlite3_get_autocommit(writer_db_->handle())) {
-          whole = errors[i];
-        } else {
-          // That write only; storage failures are logged once per outage (writer_loop).
-          if (!storage_failure(e.code())) std::cerr << "lass storage: " << e.what() << "\n";
-          // Noted now, so that a final state later in this batch already sees it.
-          if (batch[i].run_id != 0 && !batch[i].retry) note_lost(batch[i].run_id, e.code());
+      Op& op = batch[i];
+      if (op.layout) {
+        std::int64_t layout = 0;
+        try {
+          layout = writer_layout_id(op.layout);
+        } catch (const StorageError& e) {
+          failed(e, &i, 1);
+          continue;
         }
+        OpenBlock& b = open[op.run_id];
+        if (b.block.count() > 0 && (layout != b.layout_id || op.seq <= b.block.last_seq() ||
+                                    b.block.count() >= kBlockSamples))
+          write_block(op.run_id, b);
+        if (whole) break;
+        if (b.block.count() == 0 && b.block.layout() != op.layout) b.block.clear(op.layout);
+        b.layout_id = layout;
+        b.block.add(op.seq, op.t_s, op.fields);
+        b.ops.push_back(i);
+        continue;
+      }
+      write_all();
+      if (whole) break;
+      try {
+        op.apply(*writer_db_);
+      } catch (const StorageError& e) {
+        failed(e, &i, 1);
       }
     }
+    if (!whole) write_all();
     if (!whole) writer_db_->exec("COMMIT");
   } catch (const StorageError& e) {
     whole = OpError{e.what(), e.code()};
@@ -290,6 +366,8 @@ std::vector<std::optional<Store::OpError>> Store::commit(std::vector<Op>& batch)
       } catch (const StorageError&) {
       }
     }
+    layout_ids_.clear();  // layouts inserted by this batch are gone with it
+    last_layout_.reset();
     for (std::size_t i = 0; i < batch.size(); ++i) {
       errors[i] = whole;
       if (batch[i].run_id != 0 && !batch[i].retry) note_lost(batch[i].run_id, whole->code);
@@ -365,35 +443,35 @@ void Store::mark_running(std::int64_t id) {
            id});
 }
 
-namespace {
-
-// One row of samples or events, bound in place: the JSON text is neither copied into a Value
-// nor by SQLite (it lives in the op until the statement has run).
-void insert_row(Connection& db, const char* sql, std::int64_t id, std::int64_t seq, double t_s,
-                const std::string& data) {
-  auto& st = db.prepare(sql);
-  st.bind_int(1, id);
-  st.bind_int(2, seq);
-  st.bind_real(3, t_s);
-  st.bind_text_static(4, data);
-  st.run();
+void Store::add_sample(std::int64_t id, std::int64_t seq, const Sample& s) {
+  Op op{{}, {}, id};
+  op.layout = SampleLayout::dictionary();
+  op.seq = seq;
+  op.t_s = s.t_s;
+  op.fields = pack_sample(s);
+  enqueue(std::move(op));
 }
 
-}  // namespace
-
-void Store::add_sample(std::int64_t id, std::int64_t seq, double t_s, std::string data) {
-  enqueue({[=, data = std::move(data)](Connection& db) {
-             insert_row(db, "INSERT INTO samples(run_id, seq, t_s, data) VALUES (?, ?, ?, ?)", id,
-                        seq, t_s, data);
-           },
-           {},
-           id});
+void Store::add_sample(std::int64_t id, const StoredSample& s) {
+  Op op{{}, {}, id};
+  op.layout = s.layout;
+  op.seq = s.seq;
+  op.t_s = s.t_s;
+  op.fields = pack_stored(s);
+  enqueue(std::move(op));
 }
 
 void Store::add_event(std::int64_t id, std::int64_t seq, double t_s, std::string data) {
+  // Bound in place: the JSON text is neither copied into a Value nor by SQLite (it lives in the
+  // op until the statement has run).
   enqueue({[=, data = std::move(data)](Connection& db) {
-             insert_row(db, "INSERT INTO events(run_id, seq, t_s, data) VALUES (?, ?, ?, ?)", id,
-                        seq, t_s, data);
+             auto& st =
+                 db.prepare("INSERT INTO events(run_id, seq, t_s, data) VALUES (?, ?, ?, ?)");
+             st.bind_int(1, id);
+             st.bind_int(2, seq);
+             st.bind_real(3, t_s);
+             st.bind_text_static(4, data);
+             st.run();
            },
            {},
            id});
@@ -497,7 +575,7 @@ std::optional<SweepRecord> Store::sweep(std::int64_t id) {
 void Store::delete_run(std::int64_t id) {
   apply_and_wait([=](Connection& db) {
     db.prepare("DELETE FROM idempotency_keys WHERE run_id=?", {id}).run();
-    db.prepare("DELETE FROM samples WHERE run_id=?", {id}).run();
+    db.prepare("DELETE FROM sample_blocks WHERE run_id=?", {id}).run();
     db.prepare("DELETE FROM events WHERE run_id=?", {id}).run();
     db.prepare("DELETE FROM runs WHERE id=?", {id}).run();
   });
@@ -548,15 +626,45 @@ std::vector<RunRecord> Store::runs(const RunQuery& q) {
   return out;
 }
 
-std::vector<Row> Store::samples(std::int64_t id, double from_s, double to_s, std::int64_t after_seq,
-                                int limit) {
+// A layout by id, as readers see it; cached (a committed layout never changes).
+std::shared_ptr<const SampleLayout> Store::stored_layout(Connection& db, std::int64_t id) {
+  {
+    std::lock_guard lock(layouts_mutex_);
+    if (auto it = layouts_.find(id); it != layouts_.end()) return it->second;
+  }
+  auto& st = db.prepare("SELECT fields_json FROM sample_layouts WHERE id=?", {id});
+  if (!st.step()) throw StorageError("a sample block names a missing layout", SQLITE_CORRUPT);
+  auto layout = SampleLayout::from_json(st.text_at(0));
+  while (st.step()) {
+  }
+  std::lock_guard lock(layouts_mutex_);
+  return layouts_.emplace(id, std::move(layout)).first->second;
+}
+
+// The blocks that may hold a wanted sample (seq and time ranges overlap), in seq order, decoded
+// until `limit` samples were taken.
+std::vector<StoredSample> Store::samples(std::int64_t id, double from_s, double to_s,
+                                         std::int64_t after_seq, int limit) {
   ReaderLease db(*this);
   auto& st = db->prepare(
-      "SELECT seq, t_s, data FROM samples WHERE run_id=? AND seq>? AND t_s>=? AND t_s<=? "
-      "ORDER BY seq LIMIT ?",
-      {id, after_seq, from_s, to_s, std::int64_t{limit}});
-  std::vector<Row> out;
-  while (st.step()) out.push_back({st.int_at(0), st.real_at(1), st.text_at(2)});
+      "SELECT layout_id, data FROM sample_blocks WHERE run_id=? AND last_seq>? AND t_max_s>=? "
+      "AND t_min_s<=? ORDER BY first_seq",
+      {id, after_seq, from_s, to_s});
+  std::vector<StoredSample> out;
+  const auto full = [&] { return limit >= 0 && out.size() >= static_cast<std::size_t>(limit); };
+  const std::function<int(std::int64_t, double)> keep = [&](std::int64_t seq, double t_s) {
+    if (full()) return -1;
+    return seq > after_seq && t_s >= from_s && t_s <= to_s ? 1 : 0;
+  };
+  while (!full() && st.step()) {
+    const auto layout = stored_layout(*db, st.int_at(0));
+    if (!decode_block(st.blob_at(1), layout, keep, out)) break;
+  }
+  // Blocks of a run do not overlap when its seqs ascended as written (add_sample).
+  if (!std::is_sorted(out.begin(), out.end(),
+                      [](const auto& a, const auto& b) { return a.seq < b.seq; }))
+    std::stable_sort(out.begin(), out.end(),
+                     [](const auto& a, const auto& b) { return a.seq < b.seq; });
   return out;
 }
 

@@ -4,6 +4,10 @@
 // own read-only connections from a small pool, so queries never wait for a batch. Opening the
 // archive marks runs left queued or running by a previous process as `interrupted`.
 //
+// Samples are stored compact (storage/sample_codec.h): add_sample packs the fields of a
+// lass::Sample (no JSON), and each batch writes the consecutive samples of a run it holds as
+// blocks of at most kBlockSamples (storage/schema.h), one row each; samples() decodes them.
+//
 // Write failures (read-only file, full disk, I/O error): the writes that wait (create_run,
 // delete_run, create_sweep) throw WriteFailed; a run whose samples, events or progress were lost
 // is reported by run_write_failed(), and its final state, if it claims success, is stored as
@@ -24,6 +28,8 @@
 #include <thread>
 #include <vector>
 
+#include "core/simulation_result.h"
+#include "storage/sample_codec.h"
 #include "storage/sqlite_db.h"
 
 namespace lass::storage {
@@ -52,7 +58,7 @@ struct RunQuery {
   std::int64_t before_id = 0;  // 0: from the newest
 };
 
-// One stored sample or event: its order within the run, time and JSON text.
+// One stored event: its order within the run, time and JSON text.
 struct Row {
   std::int64_t seq = 0;
   double t_s = 0;
@@ -89,7 +95,11 @@ class Store {
                           const std::string& idempotency_key = "",
                           const std::string& body_hash = "");
   void mark_running(std::int64_t id);
-  void add_sample(std::int64_t id, std::int64_t seq, double t_s, std::string data);
+  // A sample of run `id`, its fields in the telemetry dictionary's layout. The seqs of a run
+  // ascend (a sample whose seq does not starts a new block).
+  void add_sample(std::int64_t id, std::int64_t seq, const Sample& s);
+  // A decoded sample (another archive's), in its own layout, at its seq.
+  void add_sample(std::int64_t id, const StoredSample& s);
   void add_event(std::int64_t id, std::int64_t seq, double t_s, std::string data);
   void set_progress(std::int64_t id, double t_s, double fraction);
   // Sets the final status; `committed` (optional) runs on the writer thread after the commit.
@@ -109,9 +119,9 @@ class Store {
   std::optional<RunRecord> run(std::int64_t id);
   std::vector<RunRecord> runs(const RunQuery& q);
   std::optional<SweepRecord> sweep(std::int64_t id);
-  // Samples with from_s <= t_s <= to_s and seq > after_seq, ascending; limit < 0: all.
-  std::vector<Row> samples(std::int64_t id, double from_s, double to_s, std::int64_t after_seq,
-                           int limit);
+  // Samples with from_s <= t_s <= to_s and seq > after_seq, ascending by seq; limit < 0: all.
+  std::vector<StoredSample> samples(std::int64_t id, double from_s, double to_s,
+                                    std::int64_t after_seq, int limit);
   std::vector<Row> events(std::int64_t id);
   // (run id, body hash) of an idempotency key.
   std::optional<std::pair<std::int64_t, std::string>> idempotency(const std::string& key);
@@ -128,6 +138,11 @@ class Store {
     std::int64_t run_id = 0;          // the run whose data it writes (0: none)
     bool retry = false;               // a final state: retried after a storage failure
     std::function<void(const OpError*)> result = {};  // nullptr: committed
+    // A sample (apply empty, layout set): commit() packs it into a block of its run.
+    std::shared_ptr<const SampleLayout> layout = {};
+    std::int64_t seq = 0;
+    double t_s = 0;
+    std::string fields = {};  // packed in `layout`
   };
   class ReaderLease;
 
@@ -137,6 +152,8 @@ class Store {
   void open_writer();
   std::vector<std::optional<OpError>> commit(std::vector<Op>& batch);
   void note_lost(std::int64_t run_id, int code);
+  std::int64_t writer_layout_id(const std::shared_ptr<const SampleLayout>& layout);
+  std::shared_ptr<const SampleLayout> stored_layout(Connection& db, std::int64_t id);
   void writer_loop();
   std::unique_ptr<Connection> acquire_reader();
   void release_reader(std::unique_ptr<Connection> c);
@@ -146,6 +163,10 @@ class Store {
   bool writer_opened_ = false;             // once: runs of a previous process marked
   bool failing_ = false;                   // the last batch failed (logged once per outage)
   std::atomic<int> interrupted_on_open_{0};
+  // The writer's layout ids (fields_json -> id), forgotten when a batch rolls back.
+  std::map<std::string, std::int64_t, std::less<>> layout_ids_;
+  std::shared_ptr<const SampleLayout> last_layout_;  // held: its address is not reused
+  std::int64_t last_layout_id_ = 0;
   std::int64_t next_sweep_id_ = 1;
   std::int64_t next_id_ = 1;
   std::mutex id_mutex_;
@@ -158,6 +179,9 @@ class Store {
 
   mutable std::mutex failed_mutex_;
   std::map<std::int64_t, std::string> failed_runs_;  // run id -> why a write was lost
+
+  std::mutex layouts_mutex_;  // the readers' layouts by id (committed ones never change)
+  std::map<std::int64_t, std::shared_ptr<const SampleLayout>> layouts_;
 
   std::mutex readers_mutex_;
   std::vector<std::unique_ptr<Connection>> readers_;

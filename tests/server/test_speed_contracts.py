@@ -3,6 +3,7 @@ frame is built around the archived sample's own text and is byte-identical to th
 client replaying the stored run gets; the run document served from the cache follows every
 change of its row."""
 import asyncio
+import json
 import sqlite3
 import time
 
@@ -37,12 +38,14 @@ def test_live_frames_are_the_archived_text_and_equal_the_replay(start_server, tm
     assert len(live_samples) > 90  # 482.6 s every 5 s
     # The replay parses the stored text and writes the frame anew: same bytes.
     assert live_samples == replay_samples
+    # The archive holds them all (compact blocks, storage/sample_codec.h), and the samples
+    # endpoint serves the frames' data, value for value.
     with sqlite3.connect(db) as conn:
-        stored = conn.execute("SELECT seq, data FROM samples WHERE run_id=? ORDER BY seq",
-                              (rid,)).fetchall()
-    assert len(stored) == len(live_samples)
-    for (seq, data), frame in zip(stored, live_samples):
-        assert frame == '{"data":' + data + ',"seq":' + str(seq) + ',"type":"sample"}'
+        stored, = conn.execute("SELECT SUM(last_seq - first_seq + 1) FROM sample_blocks "
+                               "WHERE run_id=?", (rid,)).fetchone()
+    assert stored == len(live_samples)
+    served = server.get(f"/api/runs/{rid}/samples?limit=10000").json()["samples"]
+    assert [json.loads(f)["data"] for f in live_samples] == served
 
 
 def test_cached_run_document_follows_its_row(start_server):
