@@ -1,5 +1,6 @@
 #include "api/sweep.h"
 
+#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -56,11 +57,12 @@ void validate_sweep_range(double from_s, double to_s, double step_s) {
 }
 
 SweepResult run_sweep(const LoadedScenario& base, double from_s, double to_s, double step_s,
-                      unsigned jobs) {
+                      unsigned jobs, const SweepControl& control) {
   validate_sweep_range(from_s, to_s, step_s);
   const std::vector<double> times = sweep_times(from_s, to_s, step_s);
   SweepResult out;
   out.rows.resize(times.size());
+  out.cases_total = times.size();
   if (jobs == 0) jobs = std::max(1u, std::thread::hardware_concurrency());
 
   // Every case flies the same launch up to its abort time. That shared flight (the abort block
@@ -76,7 +78,8 @@ SweepResult run_sweep(const LoadedScenario& base, double from_s, double to_s, do
   Simulation shared(base.vehicle, shared_sc);
   const double lead_s = base.scenario.guidance_interval_s + 1e-6;
   std::mutex mutex;
-  std::size_t next = 0;
+  std::size_t next = 0;              // the next case to start (under `mutex`)
+  std::atomic<std::size_t> done{0};  // cases finished, for on_progress only
   auto work = [&] {
     for (;;) {
       std::size_t i;
@@ -85,6 +88,7 @@ SweepResult run_sweep(const LoadedScenario& base, double from_s, double to_s, do
       {
         const std::lock_guard<std::mutex> lock(mutex);
         if (next >= times.size()) return;
+        if (control.stop && control.stop->load(std::memory_order_relaxed)) return;
         i = next++;
         sc.abort.enabled = true;
         sc.abort.time_s = times[i];
@@ -93,12 +97,19 @@ SweepResult run_sweep(const LoadedScenario& base, double from_s, double to_s, do
           sim = shared.fork(sc.abort);
       }
       out.rows[i] = sweep_row(times[i], sim ? sim->run() : simulate(base.vehicle, sc));
+      if (control.on_progress)
+        control.on_progress(done.fetch_add(1, std::memory_order_relaxed) + 1, times.size());
     }
   };
   std::vector<std::thread> pool;
   for (unsigned j = 1; j < std::min<std::size_t>(jobs, times.size()); ++j) pool.emplace_back(work);
   work();
   for (auto& th : pool) th.join();
+  // Stopped: cases 0..next-1 were started (in order) and all of them have finished.
+  if (next < times.size()) {
+    out.rows.resize(next);
+    out.complete = false;
+  }
 
   bool open = false;
   for (const auto& row : out.rows) {
@@ -129,13 +140,18 @@ json sweep_to_json(const SweepResult& s) {
                     {"max_alpha_deg", r.max_alpha_deg}});
   json intervals = json::array();
   for (const auto& [a, b] : s.success_intervals) intervals.push_back({a, b});
-  return json{{"rows", rows},
-              {"summary",
-               {{"cases", s.rows.size()},
-                {"success", s.success},
-                {"miss", s.miss},
-                {"loss", s.loss},
-                {"success_intervals", intervals}}}};
+  json out{{"rows", rows},
+           {"summary",
+            {{"cases", s.rows.size()},
+             {"success", s.success},
+             {"miss", s.miss},
+             {"loss", s.loss},
+             {"success_intervals", intervals}}}};
+  if (!s.complete) {
+    out["summary"]["complete"] = false;
+    out["summary"]["cases_total"] = s.cases_total;
+  }
+  return out;
 }
 
 std::string sweep_csv(const SweepResult& s) {

@@ -3,6 +3,9 @@
 // of a range, in parallel, one row per case. A row is built from the same simulate() call a
 // single `lass run` makes, so it is identical to that run's abort summary.
 
+#include <atomic>
+#include <cstddef>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -20,9 +23,22 @@ struct SweepRow {
 };
 
 struct SweepResult {
-  std::vector<SweepRow> rows;
-  int success = 0, miss = 0, loss = 0;
+  std::vector<SweepRow> rows;  // by abort time; the first rows of the range when not complete
+  int success = 0, miss = 0, loss = 0;                       // over `rows`
   std::vector<std::pair<double, double>> success_intervals;  // [t0, t1] of consecutive successes
+  bool complete = true;         // false: stopped before every case of the range was flown
+  std::size_t cases_total = 0;  // cases of the range (rows.size() when complete)
+};
+
+// Optional hooks of a sweep run by a service (the CLI passes none).
+struct SweepControl {
+  // After each finished case: cases done so far and the range's case count. Called from the
+  // worker threads, concurrently and not necessarily in `done` order: it must be thread-safe and
+  // cheap (it delays the next case of its thread).
+  std::function<void(std::size_t done, std::size_t total)> on_progress;
+  // Checked before each case is started: once true, no case is started; those in flight finish
+  // and run_sweep returns the rows so far (complete = false when any case was left).
+  const std::atomic<bool>* stop = nullptr;
 };
 
 // Abort times from..to (inclusive, within 1e-9) every step.
@@ -36,10 +52,14 @@ SweepRow sweep_row(double abort_time_s, const SimulationResult& r);
 void validate_sweep_range(double from_s, double to_s, double step_s);
 
 // Runs every case on `jobs` threads (0: all hardware threads). Throws ValidationError for a bad
-// range (field names --from, --to, --step) before running anything.
+// range (field names --from, --to, --step) before running anything. The cases are started in
+// abort-time order, so a stopped sweep's rows are the first rows of the range, each identical to
+// that row of the complete sweep.
 SweepResult run_sweep(const LoadedScenario& base, double from_s, double to_s, double step_s,
-                      unsigned jobs = 0);
+                      unsigned jobs = 0, const SweepControl& control = {});
 
+// {rows, summary: {cases, success, miss, loss, success_intervals}}; a result that is not complete
+// adds summary.complete = false and summary.cases_total (so `lass sweep` output is unchanged).
 nlohmann::json sweep_to_json(const SweepResult& s);
 std::string sweep_csv(const SweepResult& s);
 

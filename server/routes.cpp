@@ -34,6 +34,7 @@ struct HttpError {
   http::status status;
   std::string title, detail;
   json errors = nullptr;
+  std::string allow = {};  // the Allow header of a 405 (RFC 9110 15.5.6)
 };
 
 [[noreturn]] void bad_request(const std::string& detail, const json& errors = nullptr) {
@@ -345,6 +346,7 @@ Response Routes::handle(const Request& req) {
     res = route(req);
   } catch (const HttpError& e) {
     res = problem(e.status, e.title, e.detail, e.errors);
+    if (!e.allow.empty()) res.set(http::field::allow, e.allow);
   } catch (const storage::WriteFailed& e) {  // read-only, full disk: nothing was stored
     res = problem(http::status::service_unavailable, "Archive unavailable",
                   std::string(e.what()) + "; nothing was stored, retry later");
@@ -383,7 +385,8 @@ Response Routes::route(const Request& req) {
       if (v == m || (v == http::verb::get && m == http::verb::head)) return;
     HttpError e{
         http::status::method_not_allowed, "Method not allowed",
-        std::string(req.method_string()) + " is not allowed here (allowed: " + allow_header + ")"};
+        std::string(req.method_string()) + " is not allowed here (allowed: " + allow_header + ")",
+        nullptr, allow_header};
     throw e;
   };
 
@@ -481,15 +484,30 @@ Response Routes::route(const Request& req) {
       return r;
     }
   }
-  if (s.size() >= 2 && s[1] == "sweeps" && s.size() <= 3) {
+  if (s.size() >= 2 && s[1] == "sweeps" && s.size() <= 4) {
     if (s.size() == 2) {
       allow({http::verb::post}, "POST");
       return post_sweep(req);
     }
-    allow({http::verb::get}, "GET");
+    if (s.size() == 4 && s[3] != "cancel") not_found("no route for " + t.path);
+    if (s.size() == 3)
+      allow({http::verb::get}, "GET");
+    else
+      allow({http::verb::post}, "POST");
     const auto id = parse_id(s[2]);
     if (!id) not_found("no such sweep");
-    return get_sweep(*id);
+    if (s.size() == 3) return get_sweep(*id);
+    // POST /api/sweeps/{id}/cancel, as for runs.
+    if (!store_.sweep(*id)) not_found("no sweep " + s[2]);
+    const bool cancelled = sweeps_.cancel(*id) == SweepRunner::Cancel::kCancelled;
+    store_.flush();
+    if (!cancelled)
+      throw HttpError{
+          http::status::conflict, "Conflict",
+          "sweep " + s[2] + " is " + store_.sweep(*id)->status + " and cannot be cancelled"};
+    Response r = get_sweep(*id);
+    r.result(http::status::accepted);
+    return r;
   }
   not_found("no route for " + t.path);
 }
@@ -865,7 +883,7 @@ Response Routes::get_samples(const Request& req, std::int64_t id) {
 Response Routes::static_file(const Request& req) {
   if (req.method() != http::verb::get && req.method() != http::verb::head)
     throw HttpError{http::status::method_not_allowed, "Method not allowed",
-                    "static files are GET only"};
+                    "static files are GET only", nullptr, "GET, HEAD"};
   const Target t = parse_target(req.target());
   // No segment may climb, hide or smuggle a separator; the resolved file must stay in the root.
   for (const auto& seg : t.segments)

@@ -52,6 +52,8 @@ class Routes {
   static std::optional<std::int64_t> telemetry_target(const std::string& target);
   // The run document of GET /api/runs/{id}.
   nlohmann::json run_document(const storage::RunRecord& r, bool full = true) const;
+  // At shutdown: stops the running sweep (stored interrupted) and the sweep worker.
+  void stop_sweeps() { sweeps_.stop(); }
 
  private:
   Response route(const Request& req);

@@ -348,6 +348,7 @@ int serve(const ServerOptions& opts, std::ostream& out) {
     // Joining the workers blocks: do it off the io threads, which keep serving meanwhile.
     stopper = std::thread([&] {
       runs.stop();
+      routes.stop_sweeps();
       store.flush();
       net::post(ioc, [&] {
         std::vector<std::shared_ptr<WsSession>> live;
@@ -369,6 +370,7 @@ int serve(const ServerOptions& opts, std::ostream& out) {
   for (auto& t : threads) t.join();
   if (stopper.joinable()) stopper.join();
   runs.stop();
+  routes.stop_sweeps();
   store.flush();
   return 0;
 }

@@ -46,7 +46,7 @@ struct RunRecord {
 
 struct SweepRecord {
   std::int64_t id = 0;
-  std::string status;  // queued | running | completed | failed | interrupted
+  std::string status;  // queued | running | completed | failed | cancelled | interrupted
   std::string created_at, started_at, finished_at, label, request_json, code_version;
   double progress_fraction = 0;
   std::string result_json, error;  // the `lass sweep` document; empty when absent

@@ -1,6 +1,7 @@
 """POST /api/sweeps and GET /api/sweeps/{id} against the real server: the rows equal `lass sweep`."""
 import json
 import os
+import signal
 import subprocess
 import time
 
@@ -58,3 +59,108 @@ def test_a_sweep_created_after_reads_is_readable_and_runs_still_start(server):
     again = check(server.post("/api/runs", {"scenario": {}}), "/api/runs", "POST", 201)
     assert again["id"] == run["id"] + 1
     check(server.get("/api/health"), "/api/health", "GET", 200)
+
+
+# A sweep long enough to be still running when a test acts on it: 5-420 s every 0.05 s is 8301
+# cases, many seconds on two cores (each case is a full abort flight).
+LONG = {"scenario": {"abort": {"enabled": True}}, "from_s": 5, "to_s": 420, "step_s": 0.05}
+LONG_CASES = 8301
+OUTCOMES = {"success", "miss", "loss"}
+ENDED = ("completed", "failed", "cancelled", "interrupted")
+
+
+def wait_sweep(server, sid, until, timeout=120):
+    """Polls GET /api/sweeps/{id} (each response validated) until until(doc); bounded."""
+    deadline = time.time() + timeout
+    while True:
+        doc = check(server.get(f"/api/sweeps/{sid}"), "/api/sweeps/{id}", "GET", 200)
+        if until(doc):
+            return doc
+        assert time.time() < deadline, f"sweep {sid} still {doc['status']} {doc['progress']}"
+        time.sleep(0.05)
+
+
+def moving(doc):
+    assert doc["status"] in ("queued", "running"), f"the long sweep ended first: {doc['status']}"
+    return doc["status"] == "running" and 0 < doc["progress"]["fraction"] < 1
+
+
+def check_partial(doc, status, reason):
+    """A cancelled or interrupted sweep: the first rows of the range, counted, and why."""
+    assert doc["status"] == status, doc["status"]
+    rows, summary = doc["rows"], doc["summary"]
+    assert 0 < len(rows) < LONG_CASES
+    assert summary["cases"] == len(rows) and summary["cases_total"] == LONG_CASES
+    assert summary["complete"] is False
+    assert summary["success"] + summary["miss"] + summary["loss"] == len(rows)
+    assert all(r["outcome"] in OUTCOMES for r in rows)
+    times = [r["abort_time_s"] for r in rows]
+    assert times == sorted(times)
+    assert all(abs(t - (5 + 0.05 * i)) < 1e-9 for i, t in enumerate(times)), "not the range's first"
+    assert doc["error"] == f"{reason}: {len(rows)} of {LONG_CASES} cases flown", doc["error"]
+    assert abs(doc["progress"]["fraction"] - len(rows) / LONG_CASES) < 1e-12
+    assert doc["finished_at"] is not None
+
+
+def test_a_long_sweep_reports_progress_and_can_be_cancelled(server):
+    sid = check(server.post("/api/sweeps", {**LONG, "label": "long"}), "/api/sweeps", "POST", 201)["id"]
+    # The progress moves while it runs (it was 0 until the end before the progress hook).
+    wait_sweep(server, sid, moving)
+    r = server.post(f"/api/sweeps/{sid}/cancel")
+    doc = check(r, "/api/sweeps/{id}/cancel", "POST", 202)
+    assert doc["id"] == sid and doc["status"] in ("running", "cancelled")
+    doc = wait_sweep(server, sid, lambda d: d["status"] in ENDED, timeout=60)
+    check_partial(doc, "cancelled", "cancelled during the sweep")
+    # Ended: a second cancel is a conflict and changes nothing.
+    check(server.post(f"/api/sweeps/{sid}/cancel"), "/api/sweeps/{id}/cancel", "POST", 409)
+    assert check(server.get(f"/api/sweeps/{sid}"), "/api/sweeps/{id}", "GET", 200) == doc
+    assert check(server.get("/api/health"), "/api/health", "GET", 200)["status"] == "ok"
+    # The runner goes on with the next sweep.
+    nxt = check(server.post("/api/sweeps", {"scenario": {"abort": {"enabled": True}},
+                                            "from_s": 100, "to_s": 110, "step_s": 10}),
+                "/api/sweeps", "POST", 201)["id"]
+    assert wait_sweep(server, nxt, lambda d: d["status"] in ENDED)["status"] == "completed"
+
+
+def test_cancel_of_an_ended_or_unknown_sweep_and_other_methods(server):
+    body = {"scenario": {"abort": {"enabled": True}}, "from_s": 100, "to_s": 110, "step_s": 10}
+    sid = check(server.post("/api/sweeps", body), "/api/sweeps", "POST", 201)["id"]
+    done = wait_sweep(server, sid, lambda d: d["status"] in ENDED)
+    assert done["status"] == "completed" and done["summary"]["cases"] == 2
+    assert "complete" not in done["summary"] and "cases_total" not in done["summary"]
+    problem = check(server.post(f"/api/sweeps/{sid}/cancel"), "/api/sweeps/{id}/cancel", "POST", 409)
+    assert "completed" in problem["detail"]
+    assert check(server.get(f"/api/sweeps/{sid}"), "/api/sweeps/{id}", "GET", 200) == done
+    check(server.post("/api/sweeps/999/cancel"), "/api/sweeps/{id}/cancel", "POST", 404)
+    r = server.get(f"/api/sweeps/{sid}/cancel")
+    check(r, "/api/sweeps/{id}/cancel", "POST", 405)
+    assert r.headers["Allow"] == "POST"
+    check(server.get(f"/api/sweeps/{sid}/nothing"), "/api/sweeps/{id}", "GET", 404)
+
+
+def test_a_queued_sweep_is_cancelled_without_running(server):
+    first = check(server.post("/api/sweeps", LONG), "/api/sweeps", "POST", 201)["id"]
+    second = check(server.post("/api/sweeps", LONG), "/api/sweeps", "POST", 201)["id"]
+    wait_sweep(server, first, moving)  # the runner is busy with the first: the second waits
+    assert check(server.get(f"/api/sweeps/{second}"), "/api/sweeps/{id}", "GET", 200)["status"] == "queued"
+    doc = check(server.post(f"/api/sweeps/{second}/cancel"), "/api/sweeps/{id}/cancel", "POST", 202)
+    assert doc["status"] == "cancelled" and doc["error"] == "cancelled before it started"
+    assert doc["rows"] is None and doc["summary"] is None and doc["started_at"] is None
+    check(server.post(f"/api/sweeps/{first}/cancel"), "/api/sweeps/{id}/cancel", "POST", 202)
+    check_partial(wait_sweep(server, first, lambda d: d["status"] in ENDED, timeout=60),
+                  "cancelled", "cancelled during the sweep")
+    # The runner is idle now and the cancelled sweep never started.
+    after = check(server.get(f"/api/sweeps/{second}"), "/api/sweeps/{id}", "GET", 200)
+    assert after == doc
+
+
+def test_sigterm_during_a_sweep_stops_it_and_it_reads_interrupted_after_restart(start_server):
+    s = start_server("--workers", "2")
+    sid = check(s.post("/api/sweeps", LONG), "/api/sweeps", "POST", 201)["id"]
+    wait_sweep(s, sid, moving)
+    s.proc.send_signal(signal.SIGTERM)
+    # Liveness, not timing: the process ends without waiting for the thousands of cases left.
+    assert s.proc.wait(timeout=30) == 0
+    again = start_server("--workers", "2")
+    check_partial(check(again.get(f"/api/sweeps/{sid}"), "/api/sweeps/{id}", "GET", 200),
+                  "interrupted", "the server stopped during the sweep")

@@ -47,6 +47,7 @@ export const api = {
   remove: (id) => request("DELETE", `/api/runs/${id}`),
   submitSweep: (body) => request("POST", "/api/sweeps", { body }),
   sweep: (id) => request("GET", `/api/sweeps/${id}`),
+  cancelSweep: (id) => request("POST", `/api/sweeps/${id}/cancel`),
   // Every sample of a run (pages of 10000), only the given keys.
   async samples(id, fields) {
     const out = [];

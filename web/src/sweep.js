@@ -2,7 +2,9 @@
 // (POST /api/sweeps), watch its progress (GET /api/sweeps/{id}, polled), then read its abort
 // coverage: outcome by abort time as a colored band, terminal range to the site and peak load by
 // abort time as curves, and the summary counts. A case of the band opens a new run of that abort
-// time (POST /api/runs with the scenario's abort.time_s set).
+// time (POST /api/runs with the scenario's abort.time_s set). A queued or running sweep can be
+// cancelled (POST /api/sweeps/{id}/cancel); a cancelled or interrupted one shows the cases it
+// flew.
 import uPlot from "uplot";
 import "uplot/dist/uPlot.min.css";
 import { api } from "./api.js";
@@ -14,7 +16,7 @@ const OUTCOMES = [
   ["miss", "Miss", "reached the terminal state outside the box"],
   ["loss", "Loss", "loss of control or ground impact"],
 ];
-const TERMINAL = new Set(["completed", "failed", "interrupted"]);
+const TERMINAL = new Set(["completed", "failed", "cancelled", "interrupted"]);
 const POLL_MS = 500;
 
 // [key of the request, label, unit, default]
@@ -107,9 +109,24 @@ export async function sweepView(root, id, navigate) {
   const notices = el("div", { class: "notices", role: "alert", "aria-live": "assertive" });
   const body = el("div", { class: "sweep-body" });
   const title = el("small");
+  const cancelBtn = el("button", { type: "button", class: "btn danger", id: "cancel-sweep", hidden: true }, "Cancel sweep");
+  cancelBtn.addEventListener("click", async () => {
+    cancelBtn.disabled = true;
+    try {
+      const doc = await api.cancelSweep(id);
+      if (disposed) return;
+      clearTimeout(timer);
+      header(doc);
+      if (!TERMINAL.has(doc.status)) notices.textContent = "Cancelling: the cases in flight finish first…";
+      timer = setTimeout(() => poll().catch((e) => (notices.textContent = e.message)), TERMINAL.has(doc.status) ? 0 : POLL_MS / 5);
+    } catch (e) {
+      cancelBtn.disabled = false;
+      notices.textContent = `Could not cancel the sweep: ${e.message}`;
+    }
+  });
   root.append(el("section", { class: "run-header" },
     el("h1", {}, `Sweep ${id}`, title),
-    el("div", { class: "run-meta" }, status, bar, pct, el("a", { href: "/sweeps", "data-link": true, class: "btn", text: "New sweep" })),
+    el("div", { class: "run-meta" }, status, bar, pct, cancelBtn, el("a", { href: "/sweeps", "data-link": true, class: "btn", text: "New sweep" })),
     notices), body);
 
   function header(doc) {
@@ -118,8 +135,10 @@ export async function sweepView(root, id, navigate) {
     status.textContent = doc.status;
     status.className = `badge status-${doc.status}`;
     status.dataset.status = doc.status;
-    bar.value = doc.progress?.fraction ?? 0;
-    pct.textContent = `${Math.round(100 * (doc.progress?.fraction ?? 0))} %`;
+    const f = doc.progress?.fraction ?? 0;
+    bar.value = f;
+    pct.textContent = f > 0 && f < 1 ? `${(100 * f).toFixed(f < 0.1 ? 1 : 0)} %` : `${Math.round(100 * f)} %`;
+    cancelBtn.hidden = TERMINAL.has(doc.status);
   }
 
   async function openCase(doc, row, button) {
@@ -187,9 +206,16 @@ export async function sweepView(root, id, navigate) {
     notices.textContent = "";
     header(doc);
     if (doc.status === "completed") coverage(doc);
-    else if (TERMINAL.has(doc.status)) body.replaceChildren(el("p", { class: "form-error", "data-testid": "sweep-error", text: `Sweep ${doc.status}: ${doc.error || "no rows"}` }));
-    else {
+    else if (TERMINAL.has(doc.status)) {
+      // Cancelled or interrupted after some cases: those rows, under the reason.
+      const why = el("p", { class: "form-error", "data-testid": "sweep-error", text: `Sweep ${doc.status}: ${doc.error || "no rows"}` });
+      if (doc.rows?.length) {
+        coverage(doc);
+        body.prepend(why);
+      } else body.replaceChildren(why);
+    } else {
       if (!body.childElementCount) body.append(el("p", { class: "muted", text: "Flying the cases…" }));
+      clearTimeout(timer);  // one polling chain, also after a cancel
       timer = setTimeout(() => poll().catch((e) => (notices.textContent = e.message)), POLL_MS);
     }
   }

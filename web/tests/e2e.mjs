@@ -269,8 +269,42 @@ async function main() {
   const caseRun = (await (await fetch(`${server.url}/api/runs/${/\/runs\/(\d+)$/.exec(page.url())[1]}`)).json()).scenario.abort.time_s;
   check(caseRun === 120 && /Abort outcome/.test(caseOutcome), `a case of the band opens a run of that abort time (abort.time_s ${caseRun})`);
 
+  // 6b. A long sweep (5-420 s every 0.05 s: 8301 cases, many seconds on two cores): its progress
+  // bar moves while it runs, "Cancel sweep" stops it, and the view shows it cancelled with the
+  // cases flown so far (fewer than the range's) and the reason.
+  await page.click("nav a[data-nav=sweeps]");
+  await page.waitForURL(/\/sweeps$/);
+  await page.waitForSelector("#sweep-scenario option[value=abort-launch-site]", { state: "attached" });
+  await page.selectOption("#sweep-scenario", "abort-launch-site");
+  await page.fill("#sweep-from_s", "5");
+  await page.fill("#sweep-to_s", "420");
+  await page.fill("#sweep-step_s", "0.05");
+  await page.fill("#sweep-label", "e2e long sweep");
+  await page.click("#submit-sweep");
+  await page.waitForURL(/\/sweeps\/\d+$/);
+  const longId = Number(/\/sweeps\/(\d+)$/.exec(page.url())[1]);
+  await page.waitForFunction(() => {
+    const bar = document.querySelector(".run-meta progress");
+    return document.querySelector("[data-testid=sweep-status]")?.dataset.status === "running" && bar.value > 0 && bar.value < 1;
+  }, null, { timeout: STEP });
+  const moving = await page.$eval(".run-meta progress", (b) => b.value);
+  check(moving > 0 && moving < 1 && (await page.isVisible("#cancel-sweep")),
+    `sweep ${longId}: the progress bar moves while it runs (${(100 * moving).toFixed(1)} %) and "Cancel sweep" is shown`);
+  await page.click("#cancel-sweep");
+  await page.waitForSelector("[data-testid=sweep-status][data-status=cancelled]", { timeout: STEP });
+  await page.waitForSelector("[data-testid=sweep-error]");
+  const reason = await page.textContent("[data-testid=sweep-error]");
+  const flown = (await band()).length;
+  const m = /(\d+) of 8301 cases flown/.exec(reason);
+  check(m && Number(m[1]) === flown && flown > 0 && flown < 8301,
+    `the cancelled sweep shows its ${flown} cases flown of 8301 and why (${reason.trim()})`);
+  check(!(await page.isVisible("#cancel-sweep")), "no Cancel button once the sweep has ended");
+  const stored = await (await fetch(`${server.url}/api/sweeps/${longId}`)).json();
+  check(stored.status === "cancelled" && stored.rows.length === flown && stored.summary.complete === false && stored.summary.cases_total === 8301,
+    `the server agrees: ${stored.status}, ${stored.rows.length} rows, cases_total ${stored.summary.cases_total}`);
+
   // 7. Only endpoints of api/openapi.json; no console errors.
-  const allowed = [/^GET \/api\/health$/, /^GET \/api\/parameters$/, /^GET \/api\/scenarios(\/[\w-]+)?$/, /^(GET|POST) \/api\/runs$/, /^(GET|DELETE) \/api\/runs\/\d+$/, /^GET \/api\/runs\/\d+\/(samples|events|telemetry)$/, /^POST \/api\/runs\/\d+\/cancel$/, /^POST \/api\/sweeps$/, /^GET \/api\/sweeps\/\d+$/];
+  const allowed = [/^GET \/api\/health$/, /^GET \/api\/parameters$/, /^GET \/api\/scenarios(\/[\w-]+)?$/, /^(GET|POST) \/api\/runs$/, /^(GET|DELETE) \/api\/runs\/\d+$/, /^GET \/api\/runs\/\d+\/(samples|events|telemetry)$/, /^POST \/api\/runs\/\d+\/cancel$/, /^POST \/api\/sweeps$/, /^GET \/api\/sweeps\/\d+$/, /^POST \/api\/sweeps\/\d+\/cancel$/];
   const stray = apiCalls.filter((c) => !allowed.some((re) => re.test(c)));
   check(stray.length === 0, `only documented endpoints called (${new Set(apiCalls).size} distinct; stray: ${stray.join(", ") || "none"})`);
   check(consoleErrors.length === 0, `no console errors (${consoleErrors.join(" | ") || "none"})`);
