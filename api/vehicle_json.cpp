@@ -15,8 +15,10 @@ namespace {
 using nlohmann::json;
 
 // A coefficient: a number (constant) or a table [alpha row][Mach column].
+// One coefficient table on `axes` (the configuration's alpha rows and Mach columns, shared by
+// every coefficient: core's AERO then interpolates them all at one located point).
 Table2D coefficient(JsonReader& aero, const std::string& key, const std::vector<double>& alpha,
-                    const std::vector<double>& mach, Extrapolation alpha_ex) {
+                    const std::vector<double>& mach, const Table2D& axes) {
   const json& v = aero.raw(key);
   if (v.is_null()) return Table2D::constant(0.0);
   if (is_finite_number(v)) return Table2D::constant(v.get<double>());
@@ -47,7 +49,7 @@ Table2D coefficient(JsonReader& aero, const std::string& key, const std::vector<
     }
   }
   if (!ok || alpha.empty() || mach.empty()) return Table2D::constant(0.0);
-  return Table2D(alpha, mach, std::move(values), alpha_ex, Extrapolation::kHold);
+  return axes.with_values(std::move(values));
 }
 
 bool strictly_increasing(const std::vector<double>& v) {
@@ -74,21 +76,24 @@ AeroTables read_aero(JsonReader r) {
   const auto mach = r.increasing("mach");
   const auto alpha = r.increasing("alpha_deg");
   if (!strictly_increasing(mach) || !strictly_increasing(alpha)) return a;  // already reported
+  if (alpha.empty() || mach.empty()) return a;                              // already reported
   if (a.alpha_rule == AlphaRule::kSeedSpacecraft && (alpha.front() > 0 || alpha.back() < 60))
     r.fail("alpha_deg", "the seed_spacecraft rule (COEFO) needs tables covering 0 to 60 deg");
   const Extrapolation ex =
       a.alpha_rule == AlphaRule::kLinear ? Extrapolation::kLinear : Extrapolation::kHold;
-  a.cx = coefficient(r, "cx", alpha, mach, ex);
-  a.cz = coefficient(r, "cz", alpha, mach, ex);
-  a.cm = coefficient(r, "cm", alpha, mach, ex);
-  a.cy_beta = coefficient(r, "cy_per_deg_beta", alpha, mach, ex);
-  a.cl_beta = coefficient(r, "cl_per_deg_beta", alpha, mach, ex);
-  a.cn_beta = coefficient(r, "cn_per_deg_beta", alpha, mach, ex);
-  a.clp = coefficient(r, "clp_per_rad", alpha, mach, ex);
-  a.clr = coefficient(r, "clr_per_rad", alpha, mach, ex);
-  a.cnp = coefficient(r, "cnp_per_rad", alpha, mach, ex);
-  a.cnr = coefficient(r, "cnr_per_rad", alpha, mach, ex);
-  a.cmq = coefficient(r, "cmq_per_rad", alpha, mach, ex);
+  const Table2D axes(alpha, mach, std::vector<double>(alpha.size() * mach.size(), 0.0), ex,
+                     Extrapolation::kHold);
+  a.cx = coefficient(r, "cx", alpha, mach, axes);
+  a.cz = coefficient(r, "cz", alpha, mach, axes);
+  a.cm = coefficient(r, "cm", alpha, mach, axes);
+  a.cy_beta = coefficient(r, "cy_per_deg_beta", alpha, mach, axes);
+  a.cl_beta = coefficient(r, "cl_per_deg_beta", alpha, mach, axes);
+  a.cn_beta = coefficient(r, "cn_per_deg_beta", alpha, mach, axes);
+  a.clp = coefficient(r, "clp_per_rad", alpha, mach, axes);
+  a.clr = coefficient(r, "clr_per_rad", alpha, mach, axes);
+  a.cnp = coefficient(r, "cnp_per_rad", alpha, mach, axes);
+  a.cnr = coefficient(r, "cnr_per_rad", alpha, mach, axes);
+  a.cmq = coefficient(r, "cmq_per_rad", alpha, mach, axes);
   r.finish();
   return a;
 }

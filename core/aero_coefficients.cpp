@@ -14,13 +14,29 @@ constexpr double kMinAirspeedForRatesFps = 1.0;
 
 // One coefficient at (alpha, Mach); Mach held at the table's end columns whatever extrapolation
 // the table was built with (COEF's scale factor SF is taken between bracketing Mach entries).
-// The coefficients of one configuration share their break points, so the segments found for
-// the first table (`hint`) serve the others without a search.
-double lookup(const Table2D& t, double alpha_deg, double mach, Table2D::Hint& hint) {
-  if (t.values().empty()) return 0.0;  // coefficient not supplied
-  const auto& m = t.cols();
-  return t(alpha_deg, std::clamp(mach, m.front(), m.back()), hint);
-}
+// The coefficients of one configuration share their break points (api's loader makes them with
+// Table2D::with_values): the point located in the first serves the others, with the same values
+// each table's own lookup gives. Tables on other break points locate their own.
+class CoefficientLookup {
+ public:
+  CoefficientLookup(double alpha_deg, double mach) : alpha_deg_(alpha_deg), mach_(mach) {}
+  double operator()(const Table2D& t) {
+    if (t.values().empty()) return 0.0;                              // coefficient not supplied
+    if (t.values().size() == 1) return t(alpha_deg_, mach_, hint_);  // a constant
+    if (!located_ || !t.shares_axes(*located_)) {
+      const auto& m = t.cols();
+      point_ = t.locate(alpha_deg_, std::clamp(mach_, m.front(), m.back()), hint_);
+      located_ = &t;
+    }
+    return t.at(point_);
+  }
+
+ private:
+  double alpha_deg_, mach_;
+  Table2D::Hint hint_;
+  const Table2D* located_ = nullptr;
+  Table2D::Point point_;
+};
 
 }  // namespace
 
@@ -44,18 +60,18 @@ AeroCoefficients aero_coefficients(const AeroTables& tables, double alpha_deg, d
   // AlphaRule::kLinear (COEF): alpha as is; the loader builds the rows with linear extrapolation,
   // the seed's "linear function of alpha about the trim value" (item 15).
   c.lookup_alpha_deg = a;
-  Table2D::Hint h;
-  c.cx = lookup(tables.cx, a, mach, h);
-  c.cz = lookup(tables.cz, a, mach, h);
-  c.cm = lookup(tables.cm, a, mach, h);
-  c.cy_beta = lookup(tables.cy_beta, a, mach, h);
-  c.cl_beta = lookup(tables.cl_beta, a, mach, h);
-  c.cn_beta = lookup(tables.cn_beta, a, mach, h);
-  c.clp = lookup(tables.clp, a, mach, h);
-  c.clr = lookup(tables.clr, a, mach, h);
-  c.cnp = lookup(tables.cnp, a, mach, h);
-  c.cnr = lookup(tables.cnr, a, mach, h);
-  c.cmq = lookup(tables.cmq, a, mach, h);
+  CoefficientLookup lookup(a, mach);
+  c.cx = lookup(tables.cx);
+  c.cz = lookup(tables.cz);
+  c.cm = lookup(tables.cm);
+  c.cy_beta = lookup(tables.cy_beta);
+  c.cl_beta = lookup(tables.cl_beta);
+  c.cn_beta = lookup(tables.cn_beta);
+  c.clp = lookup(tables.clp);
+  c.clr = lookup(tables.clr);
+  c.cnp = lookup(tables.cnp);
+  c.cnr = lookup(tables.cnr);
+  c.cmq = lookup(tables.cmq);
 
   // Lateral coefficients are linear in beta (items 13, 15): any |beta| extends linearly.
   c.cy = c.cy_beta * beta_deg;

@@ -43,35 +43,48 @@ double Table1D::operator()(double v) const {
 
 Table2D::Table2D(std::vector<double> rows, std::vector<double> cols, std::vector<double> values,
                  Extrapolation row_ex, Extrapolation col_ex)
-    : rows_(std::move(rows)),
-      cols_(std::move(cols)),
+    : rows_(std::make_shared<const std::vector<double>>(std::move(rows))),
+      cols_(std::make_shared<const std::vector<double>>(std::move(cols))),
       values_(std::move(values)),
       row_ex_(row_ex),
       col_ex_(col_ex) {
-  require_increasing(rows_, "Table2D rows");
-  require_increasing(cols_, "Table2D columns");
-  if (values_.size() != rows_.size() * cols_.size())
+  require_increasing(*rows_, "Table2D rows");
+  require_increasing(*cols_, "Table2D columns");
+  if (values_.size() != rows_->size() * cols_->size())
     throw std::invalid_argument("Table2D: values do not fill rows x columns");
+}
+
+const Table2D::Axis& Table2D::no_axis() {
+  static const Axis empty = std::make_shared<const std::vector<double>>();
+  return empty;
 }
 
 Table2D Table2D::constant(double value) {
   return Table2D({0.0}, {0.0}, {value}, Extrapolation::kHold, Extrapolation::kHold);
 }
 
-double Table2D::operator()(double row, double col) const {
-  return at_segments(segment_index(rows_, row), segment_index(cols_, col), row, col);
+Table2D Table2D::with_values(std::vector<double> values) const {
+  if (values.size() != values_.size())
+    throw std::invalid_argument("Table2D: values do not fill rows x columns");
+  Table2D t = *this;
+  t.values_ = std::move(values);
+  return t;
 }
 
-double Table2D::at_segments(std::size_t i, std::size_t j, double row, double col) const {
-  const std::size_t nc = cols_.size();
-  const double fr = fraction(rows_, i, row, row_ex_);
-  const double fc = fraction(cols_, j, col, col_ex_);
-  const std::size_t i1 = rows_.size() > 1 ? i + 1 : i;
-  const std::size_t j1 = nc > 1 ? j + 1 : j;
-  auto at = [&](std::size_t r, std::size_t c) { return values_[r * nc + c]; };
-  const double lo = at(i, j) + fc * (at(i, j1) - at(i, j));
-  const double hi = at(i1, j) + fc * (at(i1, j1) - at(i1, j));
-  return lo + fr * (hi - lo);
+double Table2D::operator()(double row, double col) const {
+  Hint fresh;  // segment_index with any hint gives the plain search's segment
+  return at(locate(row, col, fresh));
+}
+
+Table2D::Point Table2D::locate(double row, double col, Hint& hint) const {
+  Point p;
+  p.i = segment_index(*rows_, row, hint.row);
+  p.j = segment_index(*cols_, col, hint.col);
+  p.fr = fraction(*rows_, p.i, row, row_ex_);
+  p.fc = fraction(*cols_, p.j, col, col_ex_);
+  p.i1 = rows_->size() > 1 ? p.i + 1 : p.i;
+  p.j1 = cols_->size() > 1 ? p.j + 1 : p.j;
+  return p;
 }
 
 }  // namespace lass

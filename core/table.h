@@ -6,6 +6,7 @@
 // offending field; the constructors here re-check and throw std::invalid_argument).
 
 #include <cstddef>
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -50,6 +51,9 @@ class Table1D {
 
 // z(row, col), bilinear, `values` row-major [row][col]. Rows are the first argument (alpha or
 // beta, deg), columns the second (Mach), as the seed's tables are laid out per alpha row.
+// Tables made by with_values share their break points (one copy), and a point located in one
+// of them serves the others: AERO's eleven coefficients interpolate with one search and one pair
+// of fractions.
 class Table2D {
  public:
   Table2D() = default;
@@ -57,6 +61,8 @@ class Table2D {
           Extrapolation row_ex, Extrapolation col_ex);
   // A table of one value everywhere.
   static Table2D constant(double value);
+  // A table on this one's break points and extrapolations with other values (same count).
+  Table2D with_values(std::vector<double> values) const;
   double operator()(double row, double col) const;
   // Remembered row and column segments: one Hint may serve several tables on the same break
   // points, or successive lookups of one table.
@@ -66,23 +72,43 @@ class Table2D {
   // The same value as operator()(row, col), the segment searches starting from `hint`.
   double operator()(double row, double col, Hint& hint) const {
     if (values_.size() == 1) {
-      // A constant: at_segments(0, 0, ...) with both fractions 0, without the searches. The
+      // A constant: at() of segment (0, 0) with both fractions 0, without the searches. The
       // same operations give the same value (v + 0 * (v - v) treats NaN, inf and -0 alike).
       const double v = values_[0];
       const double lo = v + 0.0 * (v - v);
       return lo + 0.0 * (lo - lo);
     }
-    return at_segments(segment_index(rows_, row, hint.row), segment_index(cols_, col, hint.col),
-                       row, col);
+    return at(locate(row, col, hint));
   }
-  const std::vector<double>& rows() const { return rows_; }
-  const std::vector<double>& cols() const { return cols_; }
+  // Where (row, col) falls: the segments and the fractions along them.
+  struct Point {
+    std::size_t i = 0, j = 0, i1 = 0, j1 = 0;
+    double fr = 0, fc = 0;
+  };
+  Point locate(double row, double col, Hint& hint) const;
+  // The value at a point located in this table or in one that shares_axes with it: the same
+  // value operator() gives there.
+  double at(const Point& p) const {
+    const std::size_t nc = cols_->size();
+    auto v = [&](std::size_t r, std::size_t c) { return values_[r * nc + c]; };
+    const double lo = v(p.i, p.j) + p.fc * (v(p.i, p.j1) - v(p.i, p.j));
+    const double hi = v(p.i1, p.j) + p.fc * (v(p.i1, p.j1) - v(p.i1, p.j));
+    return lo + p.fr * (hi - lo);
+  }
+  // The same break points (one copy, see with_values) and extrapolations.
+  bool shares_axes(const Table2D& o) const {
+    return rows_ == o.rows_ && cols_ == o.cols_ && row_ex_ == o.row_ex_ && col_ex_ == o.col_ex_;
+  }
+  const std::vector<double>& rows() const { return *rows_; }
+  const std::vector<double>& cols() const { return *cols_; }
   const std::vector<double>& values() const { return values_; }
 
  private:
-  double at_segments(std::size_t i, std::size_t j, double row, double col) const;
+  using Axis = std::shared_ptr<const std::vector<double>>;
+  static const Axis& no_axis();
 
-  std::vector<double> rows_, cols_, values_;
+  Axis rows_ = no_axis(), cols_ = no_axis();
+  std::vector<double> values_;
   Extrapolation row_ex_ = Extrapolation::kHold, col_ex_ = Extrapolation::kHold;
 };
 

@@ -59,6 +59,23 @@ TEST(VehicleJson, OrbiterHypersonicLiftToDragNearOneAtFiftyDegrees) {
   EXPECT_NEAR(cl / cd, 1.0, 0.1);
 }
 
+TEST(VehicleJson, CoefficientTablesShareTheirBreakPoints) {
+  // AERO interpolates every coefficient at one located point when the tables share their break
+  // points (core/table.h with_values): the loader must build them so.
+  const Vehicle v = load_builtin_vehicle();
+  for (const AeroTables* t : {&v.mated.aero, &v.orbiter.aero}) {
+    int tables = 0;
+    for (const Table2D* c : {&t->cz, &t->cm, &t->cy_beta, &t->cl_beta, &t->cn_beta, &t->clp,
+                             &t->clr, &t->cnp, &t->cnr, &t->cmq}) {
+      if (c->values().size() <= 1) continue;  // given as one number
+      EXPECT_TRUE(c->shares_axes(t->cx));
+      ++tables;
+    }
+    EXPECT_GE(tables,
+              1);  // the built-in data tabulates cz beside cx (and gives the rest as numbers)
+  }
+}
+
 TEST(VehicleJson, NonMonotonicBreakPointsNameTheElement) {
   json doc = builtin_doc();
   doc["configurations"]["orbiter"]["mass_properties"]["mass_slug"][3] = 1.0;

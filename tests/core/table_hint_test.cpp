@@ -3,6 +3,7 @@
 // at NaN and for one-value tables.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -73,6 +74,56 @@ TEST(SegmentHint, AHintedTableLookupIsBitIdentical) {
   Table2D::Hint h;
   EXPECT_EQ(bits(tables[3](1, 1, h)), bits(0.0));
   EXPECT_TRUE(std::isnan(tables[4](1, 1, h)));
+}
+
+// The bilinear value written out from the definition (the plain segment search, the fraction
+// along it, held to [0, 1] for kHold), independent of Table2D's own code paths.
+double reference(const std::vector<double>& rows, const std::vector<double>& cols,
+                 const std::vector<double>& z, Extrapolation rex, Extrapolation cex, double r,
+                 double c) {
+  auto frac = [](const std::vector<double>& b, std::size_t i, double v, Extrapolation ex) {
+    if (b.size() == 1) return 0.0;
+    const double f = (v - b[i]) / (b[i + 1] - b[i]);
+    return ex == Extrapolation::kHold ? std::clamp(f, 0.0, 1.0) : f;
+  };
+  const std::size_t i = segment_index(rows, r), j = segment_index(cols, c);
+  const std::size_t i1 = rows.size() > 1 ? i + 1 : i, j1 = cols.size() > 1 ? j + 1 : j;
+  const double fr = frac(rows, i, r, rex), fc = frac(cols, j, c, cex);
+  auto at = [&](std::size_t a, std::size_t b) { return z[a * cols.size() + b]; };
+  const double lo = at(i, j) + fc * (at(i, j1) - at(i, j));
+  const double hi = at(i1, j) + fc * (at(i1, j1) - at(i1, j));
+  return lo + fr * (hi - lo);
+}
+
+TEST(SharedAxes, OnePointServesEveryTableOnTheSameBreakPoints) {
+  // AERO locates (alpha, Mach) once and reads all eleven coefficients there: with_values tables
+  // share the break points, and the value read at a point located in another table is the
+  // table's own, bit for bit.
+  const std::vector<double> alpha = {-10, 0, 4, 12, 60}, mach = {0, 0.6, 0.9, 1.2, 3, 10};
+  std::vector<double> z1, z2;
+  for (std::size_t i = 0; i < alpha.size() * mach.size(); ++i) {
+    z1.push_back(std::sin(1.7 * static_cast<double>(i)) * 0.3 - 0.05);
+    z2.push_back(std::cos(0.9 * static_cast<double>(i)) * 1e-3);
+  }
+  for (const Extrapolation rex : {Extrapolation::kLinear, Extrapolation::kHold}) {
+    const Table2D first(alpha, mach, z1, rex, Extrapolation::kHold);
+    const Table2D second = first.with_values(z2);
+    const Table2D separate(alpha, mach, z2, rex, Extrapolation::kHold);
+    EXPECT_TRUE(second.shares_axes(first));
+    EXPECT_FALSE(separate.shares_axes(first));  // equal break points, not the same copy
+    Table2D::Hint h;
+    for (const double a : probes(alpha))
+      for (const double m : probes(mach)) {
+        const Table2D::Point p = first.locate(a, m, h);
+        const double want1 = reference(alpha, mach, z1, rex, Extrapolation::kHold, a, m);
+        const double want2 = reference(alpha, mach, z2, rex, Extrapolation::kHold, a, m);
+        EXPECT_EQ(bits(first.at(p)), bits(want1)) << a << ", " << m;
+        EXPECT_EQ(bits(second.at(p)), bits(want2)) << a << ", " << m;
+        EXPECT_EQ(bits(first(a, m)), bits(want1)) << a << ", " << m;
+        EXPECT_EQ(bits(separate(a, m, h)), bits(want2)) << a << ", " << m;
+      }
+  }
+  EXPECT_THROW(Table2D::constant(1.0).with_values({1.0, 2.0}), std::invalid_argument);
 }
 
 }  // namespace
