@@ -76,7 +76,6 @@ AeroTables read_aero(JsonReader r) {
   const auto mach = r.increasing("mach");
   const auto alpha = r.increasing("alpha_deg");
   if (!strictly_increasing(mach) || !strictly_increasing(alpha)) return a;  // already reported
-  if (alpha.empty() || mach.empty()) return a;                              // already reported
   if (a.alpha_rule == AlphaRule::kSeedSpacecraft && (alpha.front() > 0 || alpha.back() < 60))
     r.fail("alpha_deg", "the seed_spacecraft rule (COEFO) needs tables covering 0 to 60 deg");
   const Extrapolation ex =

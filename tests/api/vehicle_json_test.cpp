@@ -115,6 +115,20 @@ TEST(VehicleJson, UnknownAndMissingFieldsAreErrors) {
   EXPECT_THAT(errors[1].message, HasSubstr("unknown field"));
 }
 
+TEST(VehicleJson, MissingBreakPointsAreNamedForEitherAlphaRule) {
+  // Without alpha_deg (or mach) the loader reports the field and builds no table; the COEFO
+  // coverage check must not read the missing rows.
+  for (const char* rule : {"linear", "seed_spacecraft"})
+    for (const char* axis : {"alpha_deg", "mach"}) {
+      json doc = builtin_doc();
+      doc["configurations"]["orbiter"]["aero"]["alpha_rule"] = rule;
+      doc["configurations"]["orbiter"]["aero"].erase(axis);
+      const auto errors = errors_of(doc);
+      ASSERT_FALSE(errors.empty()) << rule << " " << axis;
+      EXPECT_EQ(errors[0].path, std::string("/configurations/orbiter/aero/") + axis);
+    }
+}
+
 TEST(VehicleJson, TableShapeAndMassCoverageAreChecked) {
   json doc = builtin_doc();
   doc["configurations"]["orbiter"]["aero"]["cz"][2].erase(0);
