@@ -14,15 +14,15 @@ namespace {
 
 using nlohmann::json;
 
-// A coefficient: a number (constant) or a table [alpha row][Mach column].
-// One coefficient table on `axes` (the configuration's alpha rows and Mach columns, shared by
-// every coefficient: core's AERO then interpolates them all at one located point).
-Table2D coefficient(JsonReader& aero, const std::string& key, const std::vector<double>& alpha,
-                    const std::vector<double>& mach, const Table2D& axes) {
+// A coefficient: a number (constant) or a table [alpha row][Mach column] on `axes`, the
+// configuration's alpha rows and Mach columns shared by every coefficient (core's AERO then
+// interpolates them all at one located point).
+Table2D coefficient(JsonReader& aero, const std::string& key, const Table2D& axes) {
+  const std::vector<double>& alpha = axes.rows();
+  const std::vector<double>& mach = axes.cols();
   const json& v = aero.raw(key);
   if (v.is_null()) return Table2D::constant(0.0);
   if (is_finite_number(v)) return Table2D::constant(v.get<double>());
-  const std::string path = aero.path() + "/" + key;
   if (!v.is_array() || v.size() != alpha.size()) {
     aero.fail(key, short_value(v) + ": must be a number or an array of " +
                        std::to_string(alpha.size()) + " rows (one per alpha_deg)");
@@ -48,7 +48,7 @@ Table2D coefficient(JsonReader& aero, const std::string& key, const std::vector<
       values.push_back(v[i][j].get<double>());
     }
   }
-  if (!ok || alpha.empty() || mach.empty()) return Table2D::constant(0.0);
+  if (!ok) return Table2D::constant(0.0);
   return axes.with_values(std::move(values));
 }
 
@@ -82,17 +82,17 @@ AeroTables read_aero(JsonReader r) {
       a.alpha_rule == AlphaRule::kLinear ? Extrapolation::kLinear : Extrapolation::kHold;
   const Table2D axes(alpha, mach, std::vector<double>(alpha.size() * mach.size(), 0.0), ex,
                      Extrapolation::kHold);
-  a.cx = coefficient(r, "cx", alpha, mach, axes);
-  a.cz = coefficient(r, "cz", alpha, mach, axes);
-  a.cm = coefficient(r, "cm", alpha, mach, axes);
-  a.cy_beta = coefficient(r, "cy_per_deg_beta", alpha, mach, axes);
-  a.cl_beta = coefficient(r, "cl_per_deg_beta", alpha, mach, axes);
-  a.cn_beta = coefficient(r, "cn_per_deg_beta", alpha, mach, axes);
-  a.clp = coefficient(r, "clp_per_rad", alpha, mach, axes);
-  a.clr = coefficient(r, "clr_per_rad", alpha, mach, axes);
-  a.cnp = coefficient(r, "cnp_per_rad", alpha, mach, axes);
-  a.cnr = coefficient(r, "cnr_per_rad", alpha, mach, axes);
-  a.cmq = coefficient(r, "cmq_per_rad", alpha, mach, axes);
+  a.cx = coefficient(r, "cx", axes);
+  a.cz = coefficient(r, "cz", axes);
+  a.cm = coefficient(r, "cm", axes);
+  a.cy_beta = coefficient(r, "cy_per_deg_beta", axes);
+  a.cl_beta = coefficient(r, "cl_per_deg_beta", axes);
+  a.cn_beta = coefficient(r, "cn_per_deg_beta", axes);
+  a.clp = coefficient(r, "clp_per_rad", axes);
+  a.clr = coefficient(r, "clr_per_rad", axes);
+  a.cnp = coefficient(r, "cnp_per_rad", axes);
+  a.cnr = coefficient(r, "cnr_per_rad", axes);
+  a.cmq = coefficient(r, "cmq_per_rad", axes);
   r.finish();
   return a;
 }

@@ -45,11 +45,10 @@ void BM_StoreSamples(benchmark::State& state) {
       store.flush();
     }
     state.SetItemsProcessed(state.iterations() * batch);
-    // What one sample costs on disk: the archive's size over the samples stored.
-    store.flush();
     state.counters["json_bytes"] =
         static_cast<double>(lass::api::sample_to_json(rows.front()).dump().size());
   }
+  // What one sample costs on disk: the archive's size over the samples stored.
   std::uintmax_t bytes = 0;
   for (const auto& f : fs::directory_iterator(dir))
     if (f.is_regular_file()) bytes += f.file_size();

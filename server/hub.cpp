@@ -4,14 +4,10 @@ namespace lass::server {
 
 using nlohmann::json;
 
-FramePtr make_sample_frame(std::int64_t seq, json data) {
-  const std::string text = data.dump();
-  return make_sample_frame(seq, std::move(data), text);
-}
-
 // The text json{{"type","sample"},{"seq",seq},{"data",data}}.dump() gives (an object's keys are
 // written sorted), built around the sample's own text instead of copying and dumping it again.
-FramePtr make_sample_frame(std::int64_t seq, json data, std::string_view data_text) {
+FramePtr make_sample_frame(std::int64_t seq, json data) {
+  const std::string data_text = data.dump();
   auto f = std::make_shared<Frame>();
   f->kind = Frame::Kind::kSample;
   f->seq = seq;

@@ -26,8 +26,6 @@ struct Frame {
 using FramePtr = std::shared_ptr<const Frame>;
 
 FramePtr make_sample_frame(std::int64_t seq, nlohmann::json data);
-// The same frame from the sample's JSON text (data.dump()) already made for the archive.
-FramePtr make_sample_frame(std::int64_t seq, nlohmann::json data, std::string_view data_text);
 FramePtr make_event_frame(nlohmann::json data);
 FramePtr make_end_frame(const std::string& status);
 

@@ -123,9 +123,7 @@ void RunManager::execute(Job& job) {
       if (faults_.worker_throw_at_t_s >= 0 && s.t_s >= faults_.worker_throw_at_t_s)
         throw std::runtime_error("injected fault: worker-throw-at-t=" +
                                  json(faults_.worker_throw_at_t_s).dump());
-      json data = api::sample_to_json(s);
-      const std::string text = data.dump();  // once, for the WebSocket frame
-      channel->append(make_sample_frame(sample_seq, std::move(data), text));
+      channel->append(make_sample_frame(sample_seq, api::sample_to_json(s)));
       store_.add_sample(id, sample_seq, s);  // packed, not the JSON text
       ++sample_seq;
     };

@@ -1,7 +1,7 @@
 """What the speed work of issue 8 (docs/performance.md) must not change: a live WebSocket sample
-frame is built around the archived sample's own text and is byte-identical to the frame a
-client replaying the stored run gets; the run document served from the cache follows every
-change of its row."""
+frame is byte-identical to the frame a client replaying the stored (compact) run gets, and the
+archive holds every sample the frames carried; the run document served from the cache follows
+every change of its row."""
 import asyncio
 import json
 import sqlite3
@@ -26,7 +26,7 @@ def samples_of(frames):
     return [f for f in frames if f.startswith('{"data":') and f.endswith(',"type":"sample"}')]
 
 
-def test_live_frames_are_the_archived_text_and_equal_the_replay(start_server, tmp_path):
+def test_live_frames_equal_the_replay_and_the_archive(start_server, tmp_path):
     db = tmp_path / "lass.db"
     server = start_server(db=db)
     rid = server.post("/api/runs", {"realtime_factor": 120,
@@ -36,7 +36,7 @@ def test_live_frames_are_the_archived_text_and_equal_the_replay(start_server, tm
     replay = asyncio.run(raw_frames(f"{server.ws_url}/api/runs/{rid}/telemetry"))
     live_samples, replay_samples = samples_of(live), samples_of(replay)
     assert len(live_samples) > 90  # 482.6 s every 5 s
-    # The replay parses the stored text and writes the frame anew: same bytes.
+    # The replay decodes the stored blocks and writes the frame anew: same bytes.
     assert live_samples == replay_samples
     # The archive holds them all (compact blocks, storage/sample_codec.h), and the samples
     # endpoint serves the frames' data, value for value.
