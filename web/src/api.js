@@ -2,7 +2,7 @@
 
 export class ApiError extends Error {
   constructor(status, problem) {
-    super(problem?.detail || problem?.title || `HTTP ${status}`);
+    super(problem?.detail || problem?.title || (typeof problem?.error === "string" ? problem.error : null) || `HTTP ${status}`);
     this.status = status;
     this.problem = problem || {};
     this.errors = problem?.errors || [];
@@ -44,6 +44,8 @@ export const api = {
   run: (id) => request("GET", `/api/runs/${id}`),
   events: (id) => request("GET", `/api/runs/${id}/events`).then((d) => d.events),
   cancel: (id) => request("POST", `/api/runs/${id}/cancel`),
+  // body {mode, site_name?, failure?}: 202 while powered flight lasts, 409 after it or a second time.
+  abort: (id, body) => request("POST", `/api/runs/${id}/abort`, { body }),
   remove: (id) => request("DELETE", `/api/runs/${id}`),
   submitSweep: (body) => request("POST", "/api/sweeps", { body }),
   sweep: (id) => request("GET", `/api/sweeps/${id}`),

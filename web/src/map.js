@@ -1,5 +1,6 @@
 // The ground track on a world map (d3-geo, world-atlas land at 1:110M): pad, landing site, abort
-// point and present position. d3-geo cuts the track at the antimeridian.
+// point and present position, their labels placed clear of each other. d3-geo cuts the track at
+// the antimeridian.
 import { geoCircle, geoEquirectangular, geoGraticule10, geoPath } from "d3-geo";
 import { feature } from "topojson-client";
 import land110 from "world-atlas/land-110m.json";
@@ -71,6 +72,7 @@ export class GroundTrack {
       const d = path({ type: "LineString", coordinates: coords });
       if (d) this.layers.tracks.append(svg("path", { d, class: `track track-${i}` }));
     });
+    const placed = [];
     for (const m of this.marks) {
       const xy = proj([m.lon, m.lat]);
       if (!xy || !Number.isFinite(xy[0])) continue;
@@ -82,10 +84,51 @@ export class GroundTrack {
       else if (m.kind === "abort") g.append(svg("path", { d: "M-5,-5L5,5M-5,5L5,-5" }));
       else if (m.kind === "site") g.append(svg("path", { d: "M0,-7L6,5L-6,5Z" }));
       else g.append(svg("rect", { x: -4, y: -4, width: 8, height: 8 }));
-      const text = svg("text", { x: 8, y: -6 });
+      const text = svg("text");
       text.textContent = m.label;
       g.append(text);
       this.layers.marks.append(g);
+      placed.push({ m, xy, text });
+    }
+    this.placeLabels(placed);
+  }
+
+  // Labels that overlap no other label and no mark: each label (fixed marks first, the moving
+  // present position last) takes the first of the offsets around its mark whose box is clear
+  // of the boxes placed so far and inside the map, else the one overlapping least.
+  placeLabels(placed) {
+    const GLYPH = 7, PAD = 2;
+    const boxes = placed.map(({ xy }) => ({ x0: xy[0] - GLYPH, y0: xy[1] - GLYPH, x1: xy[0] + GLYPH, y1: xy[1] + GLYPH }));
+    const order = [...placed].sort((a, b) => (a.m.kind === "now") - (b.m.kind === "now"));
+    for (const { xy, text } of order) {
+      const w = text.getComputedTextLength?.() || 6.7 * text.textContent.length;
+      let best = null;
+      for (const [dx, dy, anchor] of LABEL_OFFSETS) {
+        const x0 = xy[0] + dx - (anchor === "end" ? w : anchor === "middle" ? w / 2 : 0);
+        const box = { x0: x0 - PAD, y0: xy[1] + dy - ASCENT - PAD, x1: x0 + w + PAD, y1: xy[1] + dy + DESCENT + PAD };
+        let cost = boxes.reduce((c, o) => c + overlap(box, o), 0);
+        if (box.x0 < 0 || box.x1 > this.width || box.y0 < 0 || box.y1 > this.height) cost += 1e4;
+        if (!best || cost < best.cost) best = { cost, dx, dy, anchor, box };
+        if (cost === 0) break;
+      }
+      text.setAttribute("x", best.dx);
+      text.setAttribute("y", best.dy);
+      text.setAttribute("text-anchor", best.anchor);
+      boxes.push(best.box);
     }
   }
+}
+
+// The label's box about its baseline (11 px monospace) and the offsets tried, nearest first:
+// [dx, dy of the baseline, text-anchor].
+const ASCENT = 9, DESCENT = 3;
+const LABEL_OFFSETS = [
+  [9, -6, "start"], [9, 14, "start"], [-9, -6, "end"], [-9, 14, "end"], [0, -12, "middle"], [0, 21, "middle"],
+  [10, 4, "start"], [-10, 4, "end"], [14, -19, "start"], [14, 27, "start"], [-14, -19, "end"], [-14, 27, "end"],
+  [0, -25, "middle"], [0, 34, "middle"], [22, -32, "start"], [22, 40, "start"], [-22, -32, "end"], [-22, 40, "end"],
+];
+
+function overlap(a, b) {
+  const w = Math.min(a.x1, b.x1) - Math.max(a.x0, b.x0), h = Math.min(a.y1, b.y1) - Math.max(a.y0, b.y0);
+  return w > 0 && h > 0 ? w * h : 0;
 }

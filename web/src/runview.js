@@ -1,6 +1,8 @@
-// The run view (/runs/{id}): header with status, phase and progress; ground track; pilot
-// display; event timeline and outcome; time-history charts. Live over the run's WebSocket while
+// The run view (/runs/{id}): header with the abort's outcome, status, phase and progress; ground
+// track; pilot display and live abort panel; event timeline and outcome; the candidates of an auto
+// abort; time-history charts. Live over the run's WebSocket while
 // it flies, and the same for an archived run (the server replays it). Also the overlay view.
+import { AbortPanel, abortSummary, candidatesTable, flown, pretty } from "./abort.js";
 import { api, download } from "./api.js";
 import { ChartSet } from "./charts.js";
 import { el, fmt, fmtTime, FT_PER_NMI } from "./format.js";
@@ -9,15 +11,17 @@ import { PilotPanel } from "./pilot.js";
 import { Telemetry } from "./telemetry.js";
 
 const TERMINAL = new Set(["completed", "failed", "cancelled", "interrupted"]);
-const pretty = (s) => String(s ?? "").replaceAll("_", " ");
-
-function marksOf(scenario) {
+// Pad and landing site. The site is the flown one of the result (an auto abort picks it:
+// settings.landing_site), else the scenario's; none for an abort to orbit.
+function marksOf(scenario, result) {
   const marks = [];
   const l = scenario?.launch;
   if (l) marks.push({ lon: l.pad_lon_deg, lat: l.pad_lat_deg, kind: "pad", label: "Pad" });
   const a = scenario?.abort;
-  if (a?.enabled && a.landing_site)
-    marks.push({ lon: a.landing_site.lon_deg, lat: a.landing_site.lat_deg, kind: "site", label: a.landing_site.name || "Landing site" });
+  const f = flown(result?.abort, a);
+  const site = result?.abort?.settings?.landing_site ?? (a?.mode !== "auto" ? a?.landing_site : null);
+  if (a?.enabled && site && f.mode !== "orbit" && Number.isFinite(site.lon_deg))
+    marks.push({ lon: site.lon_deg, lat: site.lat_deg, kind: "site", label: f.site || site.name || "Landing site" });
   return marks;
 }
 
@@ -47,15 +51,17 @@ export async function runView(root, id) {
   let events = [];
 
   // Layout.
-  const status = el("span", { class: `badge status-${doc.status}`, "data-testid": "run-status", text: doc.status });
+  const status = el("span", { class: `badge small status-${doc.status}`, "data-testid": "run-status", text: doc.status });
   const phase = el("span", { class: "phase", "data-testid": "phase", text: "—" });
   const clock = el("span", { class: "clock", "data-testid": "clock", text: "T+ —" });
   const bar = el("progress", { max: 1, value: doc.progress?.fraction ?? 0, "aria-label": "Progress of the run" });
   const link = el("span", { class: "link-state", "data-testid": "link-state", role: "status", "aria-live": "polite" });
   const notices = el("div", { class: "notices", role: "alert", "aria-live": "assertive" });
   const cancelBtn = el("button", { type: "button", class: "btn danger", onclick: async () => { cancelBtn.disabled = true; try { await api.cancel(id); } catch (e) { notices.textContent = e.message; } } }, "Cancel run");
+  const abortLine = el("div", { class: "abort-summary", "data-testid": "abort-summary", hidden: true });
   const header = el("section", { class: "run-header" },
     el("h1", {}, `Run ${id}`, el("small", { text: ` ${doc.label || ""} · ${doc.scenario?.name ?? ""} · ${doc.scenario?.kind ?? ""}` })),
+    abortLine,
     el("div", { class: "run-meta" }, status, phase, clock, bar, link, cancelBtn, ...downloadButtons(id)),
     notices);
   const mapBox = el("section", { class: "panel map-panel", "aria-label": "Ground track" });
@@ -69,22 +75,27 @@ export async function runView(root, id) {
   });
   const pilotBox = el("div", { class: "pilot-box" });
   const pilot = new PilotPanel(pilotBox);
+  // The live abort panel: only while the run flies and has not aborted.
+  const live = !TERMINAL.has(doc.status);
+  const abortPanel = live ? new AbortPanel(pilotBox, id) : null;
+  const candidatesBox = el("section", { class: "panel candidates-panel", "aria-label": "Abort modes weighed", hidden: true });
   const timeline = el("ol", { class: "events", "data-testid": "events" });
   const outcome = el("div", { class: "outcome", "data-testid": "outcome" });
   const eventsBox = el("section", { class: "panel events-panel", "aria-label": "Events and outcome" },
     el("h2", { text: "Events" }), timeline, el("h2", { text: "Outcome" }), outcome);
   const chartsBox = el("section", { class: "charts-panel", "aria-label": "Time histories" },
     el("h2", {}, "Time histories ", el("small", { text: "drag to zoom, double-click to reset" })));
-  root.append(header, el("div", { class: "run-top" }, mapBox, pilotBox, eventsBox), chartsBox);
+  root.append(header, el("div", { class: "run-top" }, mapBox, pilotBox, eventsBox), candidatesBox, chartsBox);
   const charts = new ChartSet(chartsBox, dict);
 
-  const marks = marksOf(doc.scenario);
+  let marks = marksOf(doc.scenario, doc.result);
   let pending = false;
   function render() {
     pending = false;
     charts.setData([{ t, cols }], events);
     const m = [...marks];
     const abort = events.find((e) => e.kind.startsWith("abort"));
+    if (abort && abortPanel) abortPanel.aborted(abort.t_s);
     if (abort && t.length) {
       const i = Math.max(0, t.findIndex((x) => x >= abort.t_s));
       if (track[i]) m.push({ lon: track[i][0], lat: track[i][1], kind: "abort", label: "Abort" });
@@ -115,6 +126,10 @@ export async function runView(root, id) {
     status.textContent = doc.status;
     status.className = `badge status-${doc.status}`;
     cancelBtn.hidden = TERMINAL.has(doc.status);
+    abortSummary(abortLine, doc.result?.abort, doc.scenario?.abort);
+    candidatesTable(candidatesBox, doc.result?.abort);
+    marks = marksOf(doc.scenario, doc.result);
+    if (abortPanel && TERMINAL.has(doc.status)) abortPanel.root.hidden = true;
     if (!TERMINAL.has(doc.status)) {
       outcome.textContent = "In flight…";
       return;
@@ -153,6 +168,9 @@ export async function runView(root, id) {
     onEvent(e) {
       events.push(e);
       schedule();
+    },
+    onAbortModes(f) {
+      abortPanel?.update(f);
     },
     async onEnd() {
       link.textContent = "ended";
@@ -202,8 +220,8 @@ export async function overlayView(root, ids) {
   const legend = el("ul", { class: "overlay-legend" }, docs.map((d, i) => el("li", { class: `track-key track-${i}` }, el("a", { href: `/runs/${d.id}`, "data-link": true, text: names[i] }), ` — ${d.status}`)));
   mapBox.append(legend);
   const map = new GroundTrack(mapBox);
-  const marks = marksOf(docs[0].scenario);
-  docs.slice(1).forEach((d) => marksOf(d.scenario).filter((m) => m.kind === "site").forEach((m) => marks.push(m)));
+  const marks = marksOf(docs[0].scenario, docs[0].result);
+  docs.slice(1).forEach((d) => marksOf(d.scenario, d.result).filter((m) => m.kind === "site").forEach((m) => marks.push(m)));
   map.update(samples.map((rows) => rows.map((r) => [r.lon_deg, r.lat_deg])), marks);
   const chartsBox = el("section", { class: "charts-panel", "aria-label": "Time histories" }, el("h2", { text: "Time histories" }));
   root.append(el("div", { class: "run-top overlay-top" }, mapBox), chartsBox);

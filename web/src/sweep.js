@@ -1,6 +1,7 @@
 // The sweep view (/sweeps, /sweeps/{id}): launch an abort sweep of a built-in abort scenario
 // (POST /api/sweeps), watch its progress (GET /api/sweeps/{id}, polled), then read its abort
-// coverage: outcome by abort time as a colored band, terminal range to the site and peak load by
+// coverage: outcome by abort time as a colored band (for an `auto` sweep the abort-mode chart of
+// sweepmodes.js), terminal range to the site and peak load by
 // abort time as curves, and the summary counts. A case of the band opens a new run of that abort
 // time (POST /api/runs with the scenario's abort.time_s set). A queued or running sweep can be
 // cancelled (POST /api/sweeps/{id}/cancel); a cancelled or interrupted one shows the cases it
@@ -9,8 +10,9 @@ import uPlot from "uplot";
 import "uplot/dist/uPlot.min.css";
 import { api } from "./api.js";
 import { el, fmt } from "./format.js";
+import { isAutoSweep, modeChart } from "./sweepmodes.js";
 
-const SCENARIOS = ["abort-launch-site", "abort-downrange"];
+const SCENARIOS = ["abort-launch-site", "abort-downrange", "abort-auto"];
 const OUTCOMES = [
   ["success", "Success", "terminal state inside the success box"],
   ["miss", "Miss", "reached the terminal state outside the box"],
@@ -131,7 +133,7 @@ export async function sweepView(root, id, navigate) {
 
   function header(doc) {
     const r = doc.request || {};
-    title.textContent = ` ${doc.label || ""} · ${r.scenario?.name ?? ""} · abort ${fmt(r.from_s, 0)}–${fmt(r.to_s, 0)} s every ${fmt(r.step_s ?? 5, 1)} s`;
+    title.textContent = ` ${doc.label || ""} · ${r.scenario?.name ?? r.scenario ?? ""} · abort ${fmt(r.from_s, 0)}–${fmt(r.to_s, 0)} s every ${fmt(r.step_s ?? 5, 1)} s`;
     status.textContent = doc.status;
     status.className = `badge status-${doc.status}`;
     status.dataset.status = doc.status;
@@ -142,7 +144,8 @@ export async function sweepView(root, id, navigate) {
   }
 
   async function openCase(doc, row, button) {
-    const scenario = structuredClone(doc.request.scenario);
+    const given = doc.request.scenario;
+    const scenario = typeof given === "string" ? await api.scenario(given) : structuredClone(given);
     scenario.abort = { ...scenario.abort, enabled: true, time_s: row.abort_time_s };
     button.disabled = true;
     try {
@@ -161,9 +164,12 @@ export async function sweepView(root, id, navigate) {
     const counts = el("dl", { class: "sweep-summary", "data-testid": "sweep-summary" },
       [["Cases", s.cases], ["Success", s.success], ["Miss", s.miss], ["Loss", s.loss]].flatMap(([k, v]) => [
         el("dt", { text: k }), el("dd", { class: `count-${k.toLowerCase()}`, text: String(v ?? "—") })]),
+      s.intact_fraction != null ? [el("dt", { text: "Intact" }), el("dd", { class: "count-intact", "data-testid": "intact-fraction", text: `${fmt(100 * s.intact_fraction, 1)} %` })] : null,
       el("dt", { text: "Success intervals" }),
-      el("dd", { class: "wide", text: s.success_intervals?.length ? s.success_intervals.map(([a, b]) => `${fmt(a, 1)}–${fmt(b, 1)} s`).join(", ") : "none" }));
+      el("dd", { class: "wide", text: s.success_intervals?.length ? s.success_intervals.map(([a, b]) => `${fmt(a, 1)}–${fmt(b, 1)} s`).join(", ") : "none" }),
+      s.boundaries?.length ? [el("dt", { text: "Boundaries" }), el("dd", { class: "wide", text: s.boundaries.map((b) => `${b.name.replaceAll("_", " ")} ${fmt(b.t_s, 1)} s`).join(", ") })] : null);
 
+    const auto = isAutoSweep(doc);
     const cells = rows.map((row) => {
       const t = fmt(row.abort_time_s, 1);
       const b = el("button", {
@@ -178,7 +184,7 @@ export async function sweepView(root, id, navigate) {
     const ticks = rows.map((row, i) => el("span", { text: i % every === 0 || i === rows.length - 1 ? fmt(row.abort_time_s, 0) : "" }));
     const legend = el("ul", { class: "band-legend", "aria-label": "Legend" },
       OUTCOMES.map(([k, text, what]) => el("li", {}, el("span", { class: `swatch outcome-${k}` }), el("b", { text }), ` ${what}`)));
-    const band = el("section", { class: "panel", "aria-label": "Abort coverage" },
+    const band = auto ? modeChart(rows, s, (row, b) => openCase(doc, row, b)) : el("section", { class: "panel", "aria-label": "Abort coverage" },
       el("h2", {}, "Outcome by abort time ", el("small", { text: "click a case to fly it" })),
       el("div", { class: "band", "data-testid": "sweep-band", role: "group" }, cells),
       el("div", { class: "band-ticks", "aria-hidden": "true" }, ticks),
@@ -190,6 +196,8 @@ export async function sweepView(root, id, navigate) {
     const t = rows.map((r) => r.abort_time_s);
     plots.push(curve(chartsBox, "Terminal range to site", "nmi", t, rows.map((r) => r.range_to_site_nmi), "#4fc3f7", success.max_range_nmi, 1));
     plots.push(curve(chartsBox, "Peak load (max_accel_g)", "g", t, rows.map((r) => r.max_accel_g), "#ffb74d", success.load_limit_g, 2));
+    if (auto)
+      plots.push(curve(chartsBox, "Margin of the mode flown, > 0 inside every criterion", "dimensionless", t, rows.map((r) => r.margin ?? null), "#ba68c8", 0, 2));
   }
 
   async function poll() {
@@ -248,7 +256,7 @@ function curve(container, name, unit, t, y, color, limit, digits) {
     ],
     hooks: {
       draw: [(u) => {
-        if (!(limit > 0)) return;
+        if (limit == null || !Number.isFinite(limit)) return;
         const yy = u.valToPos(limit, "y", true);
         if (!(yy >= u.bbox.top && yy <= u.bbox.top + u.bbox.height)) return;
         const { ctx } = u;

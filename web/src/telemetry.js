@@ -1,11 +1,11 @@
-// The run's WebSocket (/api/runs/{id}/telemetry: hello, sample, event, end frames), reconnecting
+// The run's WebSocket (/api/runs/{id}/telemetry: hello, sample, event, abort_modes, end frames), reconnecting
 // with exponential back-off. The stream restarts at seq 0 on every connection, so samples already
 // held are skipped and a jump in seq is reported as dropped telemetry.
 
 export class Telemetry {
-  constructor(url, { onSample, onEvent, onEnd, onStatus }) {
+  constructor(url, { onSample, onEvent, onEnd, onStatus, onAbortModes }) {
     this.url = url;
-    this.h = { onSample, onEvent, onEnd, onStatus };
+    this.h = { onSample, onEvent, onEnd, onStatus, onAbortModes };
     this.next = 0; // the seq expected next
     this.attempts = 0;
     this.ended = false;
@@ -37,6 +37,8 @@ export class Telemetry {
       if (this.seenEvents.has(key)) return;
       this.seenEvents.add(key);
       this.h.onEvent(f.data);
+    } else if (f.type === "abort_modes") {
+      this.h.onAbortModes?.(f);
     } else if (f.type === "end") {
       this.ended = true;
       this.h.onEnd(f.status);
