@@ -124,7 +124,7 @@ export async function runView(root, id) {
 
   function renderOutcome() {
     status.textContent = doc.status;
-    status.className = `badge status-${doc.status}`;
+    status.className = `badge small status-${doc.status}`;
     cancelBtn.hidden = TERMINAL.has(doc.status);
     abortSummary(abortLine, doc.result?.abort, doc.scenario?.abort);
     candidatesTable(candidatesBox, doc.result?.abort);

@@ -3,7 +3,7 @@
 // SQLite file in a temporary folder. Screenshots of every view go to $LASS_E2E_ARTIFACTS.
 // Exit status: 0 pass, 1 fail, 77 skipped (no browser, no bundle or no npm packages).
 import { spawn } from "node:child_process";
-import { copyFileSync, existsSync, mkdirSync, mkdtempSync, rmSync } from "node:fs";
+import { existsSync, mkdirSync, mkdtempSync, rmSync } from "node:fs";
 import { tmpdir } from "node:os";
 import path from "node:path";
 import { fileURLToPath } from "node:url";
@@ -14,7 +14,7 @@ const ROOT = path.resolve(WEB, "..");
 const LASS_EXE = process.env.LASS_EXE || path.join(ROOT, "build", "lass");
 const CHROMIUM = process.env.LASS_CHROMIUM || "/usr/bin/chromium";
 const ARTIFACTS = process.env.LASS_E2E_ARTIFACTS || path.join(ROOT, "build", "e2e-artifacts");
-const TOTAL_TIMEOUT_MS = 420_000; // the whole test, bounded; ctest's TIMEOUT is above it
+const TOTAL_TIMEOUT_MS = 560_000; // the whole test, bounded; ctest's TIMEOUT is above it
 const STEP = 120_000; // generous per-wait timeout for a loaded 2-core machine
 
 function skip(why) {
@@ -77,6 +77,30 @@ const chartPoints = (page) => page.evaluate(() => {
   // uPlot draws on canvases; the legend's x value and the number of drawn series tell us data is there.
   return document.querySelectorAll(".chart canvas").length;
 });
+
+// POST a JSON body from the test (not the page).
+async function post(p, body) {
+  const r = await fetch(`${server.url}${p}`, { method: "POST", headers: { "Content-Type": "application/json" }, body: JSON.stringify(body) });
+  return { status: r.status, body: await r.json().catch(() => null) };
+}
+const getJson = async (p) => (await fetch(`${server.url}${p}`)).json();
+
+// The ground track's labels: every pair of label boxes and every label against every other
+// mark's symbol, measured in the page; the pairs that overlap.
+const labelOverlaps = (page) => page.$$eval(".map .mark", (gs) => {
+  const marks = gs.map((g) => ({ label: g.querySelector("text").textContent, text: g.querySelector("text").getBoundingClientRect(), glyph: g.querySelector("rect, path, circle").getBoundingClientRect() }));
+  const hit = (a, b) => a.left < b.right && b.left < a.right && a.top < b.bottom && b.top < a.bottom;
+  const bad = [];
+  marks.forEach((a, i) => marks.forEach((b, j) => {
+    if (i < j && hit(a.text, b.text)) bad.push(`${a.label} / ${b.label}`);
+    if (i !== j && hit(a.text, b.glyph)) bad.push(`${a.label} / mark of ${b.label}`);
+  }));
+  return { labels: marks.map((m) => m.label), bad };
+});
+
+// The header's outcome pill: its outcome, text and colour.
+const outcomePill = (page) => page.$eval("[data-testid=abort-outcome]", (e) => ({ outcome: e.dataset.outcome, text: e.textContent, bg: getComputedStyle(e).backgroundColor }));
+const PILL_RGB = { success: "rgb(102, 187, 106)", miss: "rgb(255, 202, 40)", loss: "rgb(239, 83, 80)" };
 
 async function submitFromForm(page, scenario, pacing, label) {
   await page.goto(`${server.url}/new`);
@@ -172,7 +196,35 @@ async function main() {
   await page.waitForSelector(".map .mark-site", { timeout: STEP });
   await page.waitForSelector(".map .mark-abort", { timeout: STEP });
   check(true, "landing site and abort point marked on the ground track");
-  await shot(page, "run-abort");
+  const served = (await getJson(`/api/runs/${abort}`)).result.abort;
+  const pill = await outcomePill(page);
+  check(served.outcome === "success" && pill.outcome === "success" && pill.bg === PILL_RGB.success,
+    `the header's outcome pill of abort-downrange is a green success (${pill.text}, ${pill.bg}; served ${served.outcome})`);
+  const labels = await labelOverlaps(page);
+  check(labels.labels.length >= 3 && labels.bad.length === 0, `no ground-track label overlaps another or a mark (${labels.labels.join(", ")}; overlaps: ${labels.bad.join(", ") || "none"})`);
+  await shot(page, "run-abort-downrange");
+
+  // 3b. A lost abort (abort-launch-site at 40 s): the header leads with a red loss and its reason,
+  // the run's status only a small badge beside; pad and KSC labels apart; no live abort panel.
+  const als = await getJson("/api/scenarios/abort-launch-site");
+  als.abort.time_s = 40;
+  const lost = await post("/api/runs", { scenario: als, realtime_factor: 0, label: "e2e lost abort" });
+  check(lost.status === 201 || lost.status === 202, `abort-launch-site at 40 s submitted (${lost.status})`);
+  await page.goto(`${server.url}/runs/${lost.body.id}`);
+  await page.waitForSelector("[data-testid=outcome][data-status=completed]", { timeout: STEP });
+  await page.waitForSelector("[data-testid=abort-outcome]");
+  const lostServed = (await getJson(`/api/runs/${lost.body.id}`)).result.abort;
+  const lostPill = await outcomePill(page);
+  const lostReason = await page.textContent("[data-testid=abort-reason]");
+  const lostStatus = await page.textContent("[data-testid=run-status]");
+  check(lostServed.outcome === "loss" && lostPill.outcome === "loss" && lostPill.bg === PILL_RGB.loss && lostReason === lostServed.outcome_reason && lostReason.length > 0,
+    `a lost abort leads with a red loss pill and its reason (${lostPill.text}: ${lostReason})`);
+  check(lostStatus === "completed" && (await page.$eval("[data-testid=run-status]", (e) => e.classList.contains("small"))), "the run's status stays a small secondary badge");
+  check(/Return to launch site/.test(await page.textContent("[data-testid=abort-mode]")), "the mode flown beside it");
+  const lostLabels = await labelOverlaps(page);
+  check(lostLabels.labels.length >= 3 && lostLabels.bad.length === 0, `pad, site, abort and present-position labels apart (${lostLabels.labels.join(", ")}; overlaps: ${lostLabels.bad.join(", ") || "none"})`);
+  check(!(await page.isVisible("[data-testid=abort-panel]")) && !(await page.isVisible("[data-testid=abort-candidates]")), "no live abort panel and no candidates for a finished launch-site abort");
+  await shot(page, "run-abort-lost");
 
   // 4. The archive: both runs listed; overlay them.
   await page.click("nav a[data-nav=archive]");
@@ -260,8 +312,7 @@ async function main() {
   await page.waitForSelector("[data-testid=sweep-status][data-status=completed]", { timeout: STEP });
   check((await band()).join() === cells.join() && page.url().endsWith(`/sweeps/${sweepId}`), "reloaded /sweeps/{id} shows the same coverage");
   await page.waitForTimeout(500);
-  await shot(page, "sweep");
-  copyFileSync(path.join(ARTIFACTS, "sweep.png"), path.join(ROOT, "docs", "img", "dashboard-sweep.png"));
+  await shot(page, "sweep-launch-site");
   await page.click("[data-testid=sweep-band] .cell[data-abort-time='120']");
   await page.waitForURL(/\/runs\/\d+$/, { timeout: STEP });
   await page.waitForSelector("[data-testid=outcome][data-status]", { timeout: STEP });
@@ -303,8 +354,98 @@ async function main() {
   check(stored.status === "cancelled" && stored.rows.length === flown && stored.summary.complete === false && stored.summary.cases_total === 8301,
     `the server agrees: ${stored.status}, ${stored.rows.length} rows, cases_total ${stored.summary.cases_total}`);
 
+  // 6c. The abort-mode chart of an auto sweep (abort-auto, 30-240 s every 30 s): a band coloured
+  // by mode and site, losses black with their reason, the boundaries as named lines, the gaps
+  // listed, the margin curve, the intact fraction; a case opens a run whose candidates table
+  // marks the flown mode, and the map marks that mode's site.
+  const scenarioNames = (await getJson("/api/scenarios")).scenarios.map((x) => x.name);
+  if (!scenarioNames.includes("abort-auto") && process.env.LASS_E2E_ALLOW_MISSING) console.log("   (abort-auto not on this build: the auto-sweep step skipped, LASS_E2E_ALLOW_MISSING)");
+  else {
+    check(scenarioNames.includes("abort-auto"), "abort-auto among the built-in scenarios");
+    await page.click("nav a[data-nav=sweeps]");
+    await page.waitForSelector("#sweep-scenario option[value=abort-auto]", { state: "attached" });
+    await page.selectOption("#sweep-scenario", "abort-auto");
+    await page.waitForFunction(() => /auto/.test(document.querySelector("[data-testid=sweep-about]")?.textContent || ""));
+    await page.fill("#sweep-from_s", "30");
+    await page.fill("#sweep-to_s", "240");
+    await page.fill("#sweep-step_s", "30");
+    await page.fill("#sweep-label", "e2e auto sweep");
+    await page.click("#submit-sweep");
+    await page.waitForURL(/\/sweeps\/\d+$/);
+    const autoId = Number(/\/sweeps\/(\d+)$/.exec(page.url())[1]);
+    await page.waitForSelector("[data-testid=sweep-status][data-status=completed]", { timeout: STEP });
+    await page.waitForSelector("[data-testid=abort-mode-chart]");
+    const autoDoc = await getJson(`/api/sweeps/${autoId}`);
+    const autoCells = await page.$$eval("[data-testid=abort-mode-chart] .cell", (cs) => cs.map((c) => ({ t: Number(c.dataset.abortTime), mode: c.dataset.mode, site: c.dataset.site, outcome: c.dataset.outcome, bg: getComputedStyle(c).backgroundColor, title: c.title })));
+    check(autoCells.length === 8 && autoCells.every((c, i) => c.t === autoDoc.rows[i].abort_time_s && c.mode === autoDoc.rows[i].mode_flown && c.site === (autoDoc.rows[i].site_name ?? "")),
+      `sweep ${autoId}: eight cells, each the mode and site flown (${autoCells.map((c) => `${c.t}:${c.mode}${c.site ? `/${c.site}` : ""}:${c.outcome}`).join(" ")})`);
+    const losses = autoCells.filter((c) => c.outcome === "loss");
+    check(losses.every((c) => c.bg === "rgb(0, 0, 0)" && c.title.includes(autoDoc.rows.find((r) => r.abort_time_s === c.t).outcome_reason)),
+      `losses black with their reason on hover (${losses.length} of them)`);
+    const modes = new Set(autoCells.filter((c) => c.outcome !== "loss").map((c) => `${c.mode}|${c.site}`));
+    const colors = new Set(autoCells.filter((c) => c.outcome === "success").map((c) => c.bg));
+    check(colors.size <= modes.size && autoCells.filter((c) => c.outcome === "success").every((c) => c.bg !== "rgb(0, 0, 0)"), `one colour per mode and site (${modes.size} modes/sites, ${colors.size} colours among the successes)`);
+    const lines = await page.$$eval("[data-testid=boundary]", (bs) => bs.map((b) => b.dataset.name));
+    const inRange = (autoDoc.summary.boundaries || []).filter((b) => b.t_s >= 30 && b.t_s <= 240).map((b) => b.name);
+    check(lines.length === inRange.length && inRange.every((n) => lines.includes(n)), `the boundaries in the range drawn as named lines (${lines.join(", ") || "none"})`);
+    const gapRows = await page.$$eval("[data-testid=sweep-gaps] tbody tr", (rs) => rs.map((r) => r.textContent));
+    check(gapRows.length === (autoDoc.summary.gaps || []).length, `the gaps listed with reason and margin (${gapRows.join(" | ") || "none"})`);
+    const intact = await page.textContent("[data-testid=intact-fraction]");
+    check(intact === `${(100 * autoDoc.summary.intact_fraction).toFixed(1)} %`, `intact fraction in the summary (${intact})`);
+    check((await page.$$eval(".sweep-charts figcaption", (fs) => fs.map((f) => f.textContent))).some((c) => /^Margin/.test(c)), "the margin curve drawn");
+    await page.waitForTimeout(500);
+    await shot(page, "sweep");  // docs/img/dashboard-sweep.png (scripts/make_figures)
+    // A case of the chart: prefer one flown to a site.
+    const pick = autoCells.find((c) => c.outcome === "success" && c.site) || autoCells.find((c) => c.site) || autoCells[0];
+    await page.click(`[data-testid=abort-mode-chart] .cell[data-abort-time='${pick.t}']`);
+    await page.waitForURL(/\/runs\/\d+$/, { timeout: STEP });
+    await page.waitForSelector("[data-testid=outcome][data-status=completed]", { timeout: STEP });
+    const autoRun = (await getJson(`/api/runs/${/\/runs\/(\d+)$/.exec(page.url())[1]}`)).result.abort;
+    await page.waitForSelector("[data-testid=abort-candidates]");
+    const cand = await page.$$eval("[data-testid=abort-candidates] tbody tr", (rs) => rs.map((r) => ({ mode: r.dataset.mode, site: r.dataset.site, flown: r.dataset.flown })));
+    const flownRows = cand.filter((c) => c.flown === "true");
+    check(cand.length === autoRun.candidates.length && flownRows.length === 1 && flownRows[0].mode === autoRun.mode_flown,
+      `the auto run at ${pick.t} s lists its ${cand.length} candidates, the flown one (${autoRun.mode_flown} ${autoRun.site_name ?? ""}) marked`);
+    if (autoRun.site_name) {
+      const siteLabel = await page.textContent(".map .mark-site text");
+      check(siteLabel === autoRun.site_name, `the map marks the flown site (${siteLabel})`);
+    }
+    check((await labelOverlaps(page)).bad.length === 0, "its labels apart too");
+  }
+
+  // 8. The live abort panel on a paced nominal (x20): the modes available now from the
+  // abort_modes frames, the ABORT button (mode auto) commands the abort (202), the panel says
+  // when and the button is spent; a second abort is refused (409); the run ends in an abort.
+  const openapi = await getJson("/api/openapi.json");
+  if (!openapi.paths?.["/api/runs/{id}/abort"] && process.env.LASS_E2E_ALLOW_MISSING) console.log("   (no POST /api/runs/{id}/abort on this build: the live-abort step skipped, LASS_E2E_ALLOW_MISSING)");
+  else {
+    const paced = await post("/api/runs", { scenario: "nominal", realtime_factor: 20, label: "e2e live abort" });
+    await page.goto(`${server.url}/runs/${paced.body.id}`);
+    await page.waitForSelector("[data-testid=abort-panel]");
+    await page.waitForSelector("[data-testid=abort-modes] tr[data-mode]", { timeout: STEP });
+    const frame = await page.$$eval("[data-testid=abort-modes] tr[data-mode]", (rs) => rs.map((r) => `${r.dataset.mode}:${r.dataset.available}`));
+    check(frame.length >= 1, `the live abort panel shows the modes of the latest abort_modes frame (${frame.join(" ")})`);
+    check((await page.inputValue("#abort-mode-select")) === "auto", "the mode selector defaults to auto");
+    await page.waitForSelector("[data-testid=abort-modes] tr[data-available=true]", { timeout: STEP });
+    await shot(page, "run-abort-panel");
+    await page.click("#abort-btn");
+    await page.waitForSelector("[data-testid=abort-msg][data-state]", { timeout: STEP });
+    const said = await page.textContent("[data-testid=abort-msg]");
+    check(/^abort commanded at T\+\d/.test(said) && (await page.isDisabled("#abort-btn")), `ABORT commanded: "${said}", button disabled`);
+    const again = await post(`/api/runs/${paced.body.id}/abort`, { mode: "auto" });
+    check(again.status === 409, `a second abort is refused (${again.status} ${JSON.stringify(again.body).slice(0, 100)})`);
+    await page.waitForSelector("[data-testid=outcome][data-status=completed]", { timeout: STEP });
+    await page.waitForSelector("[data-testid=abort-outcome]");
+    const liveServed = (await getJson(`/api/runs/${paced.body.id}`)).result.abort;
+    const livePill = await outcomePill(page);
+    check(livePill.outcome === liveServed.outcome && livePill.bg === PILL_RGB[liveServed.outcome] && !(await page.isVisible("[data-testid=abort-panel]")),
+      `the commanded abort ends in ${liveServed.outcome} (${liveServed.mode_flown} ${liveServed.site_name ?? ""}), shown in the pill; the panel gone`);
+    await page.waitForTimeout(500);
+    await shot(page, "run-abort");  // docs/img/dashboard-run-abort.png (scripts/make_figures)
+  }
+
   // 7. Only endpoints of api/openapi.json; no console errors.
-  const allowed = [/^GET \/api\/health$/, /^GET \/api\/parameters$/, /^GET \/api\/scenarios(\/[\w-]+)?$/, /^(GET|POST) \/api\/runs$/, /^(GET|DELETE) \/api\/runs\/\d+$/, /^GET \/api\/runs\/\d+\/(samples|events|telemetry)$/, /^POST \/api\/runs\/\d+\/cancel$/, /^POST \/api\/sweeps$/, /^GET \/api\/sweeps\/\d+$/, /^POST \/api\/sweeps\/\d+\/cancel$/];
+  const allowed = [/^GET \/api\/health$/, /^GET \/api\/parameters$/, /^GET \/api\/scenarios(\/[\w-]+)?$/, /^(GET|POST) \/api\/runs$/, /^(GET|DELETE) \/api\/runs\/\d+$/, /^GET \/api\/runs\/\d+\/(samples|events|telemetry)$/, /^POST \/api\/runs\/\d+\/(cancel|abort)$/, /^POST \/api\/sweeps$/, /^GET \/api\/sweeps\/\d+$/, /^POST \/api\/sweeps\/\d+\/cancel$/];
   const stray = apiCalls.filter((c) => !allowed.some((re) => re.test(c)));
   check(stray.length === 0, `only documented endpoints called (${new Set(apiCalls).size} distinct; stray: ${stray.join(", ") || "none"})`);
   check(consoleErrors.length === 0, `no console errors (${consoleErrors.join(" | ") || "none"})`);
