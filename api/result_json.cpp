@@ -2,6 +2,7 @@
 
 #include <cstdio>
 
+#include "api/abort_json.h"
 #include "api/csv_writer.h"
 #include "api/result_strings.h"
 #include "api/telemetry.h"
@@ -129,20 +130,33 @@ json result_to_json(const SimulationResult& r, const LoadedScenario& scenario, b
                {"value", a.limit_broken->value},
                {"limit_value", a.limit_broken->limit_value},
                {"t_s", a.limit_broken->t_s}};
-    doc["abort"] = {{"commanded_t_s", a.commanded_t_s},
-                    {"cutoff_t_s", a.cutoff_t_s ? json(*a.cutoff_t_s) : json(nullptr)},
-                    {"cutoff_reason", to_string(a.cutoff_reason) ? json(*to_string(a.cutoff_reason))
-                                                                 : json(nullptr)},
-                    {"terminal", terminal},
-                    {"max_q_psf", a.max_q_psf},
-                    {"max_accel_g", a.max_accel_g},
-                    {"max_normal_load_g", a.max_normal_load_g},
-                    {"max_alpha_deg", a.max_alpha_rad * kRadToDeg},
-                    {"max_heating_rate_btu_ft2_s", a.max_heating_btu_ft2_s},
-                    {"max_q_alpha_psf_deg", a.max_q_alpha_psf_deg},
-                    {"limit_broken", limit},
-                    {"outcome", to_string(a.outcome)},
-                    {"outcome_reason", a.outcome_reason}};
+    doc["abort"] = {
+        {"commanded_t_s", a.commanded_t_s},
+        {"cutoff_t_s", a.cutoff_t_s ? json(*a.cutoff_t_s) : json(nullptr)},
+        {"cutoff_reason",
+         to_string(a.cutoff_reason) ? json(*to_string(a.cutoff_reason)) : json(nullptr)},
+        {"terminal", terminal},
+        {"max_q_psf", a.max_q_psf},
+        {"max_accel_g", a.max_accel_g},
+        {"max_normal_load_g", a.max_normal_load_g},
+        {"max_alpha_deg", a.max_alpha_rad * kRadToDeg},
+        {"max_heating_rate_btu_ft2_s", a.max_heating_btu_ft2_s},
+        {"max_q_alpha_psf_deg", a.max_q_alpha_psf_deg},
+        {"limit_broken", limit},
+        {"outcome", to_string(a.outcome)},
+        {"outcome_reason", a.outcome_reason},
+        {"cause", a.cause},
+        {"margin", a.margin},
+        {"mode", a.decision ? "auto" : to_string(a.mode_flown)},
+        {"mode_flown", to_string(a.mode_flown)},
+        {"failure", to_string(a.failure)},
+        {"site_name", a.site_name.empty() ? json(nullptr) : json(a.site_name)},
+        {"settings", abort_settings(a)},
+        {"candidates", candidates_json(a)},
+        {"orbit", a.orbit ? json{{"perigee_alt_nmi", a.orbit->perigee_alt_ft / kFtPerNmi},
+                                 {"apogee_alt_nmi", a.orbit->apogee_alt_ft / kFtPerNmi},
+                                 {"inclination_deg", a.orbit->inclination_rad * kRadToDeg}}
+                          : json(nullptr)}};
   } else {
     doc["abort"] = nullptr;
   }

@@ -1,5 +1,7 @@
 #include "api/result_strings.h"
 
+#include <utility>
+
 namespace lass::api {
 
 const char* to_string(RunStatus s) {
@@ -35,6 +37,29 @@ std::optional<std::string> to_string(CutoffReason c) {
       return "fuel";
   }
   return std::nullopt;
+}
+
+namespace {
+constexpr std::pair<AbortMode, const char*> kModeNames[] = {{AbortMode::kLaunchSite, "launch_site"},
+                                                            {AbortMode::kDownrange, "downrange"},
+                                                            {AbortMode::kOrbit, "orbit"},
+                                                            {AbortMode::kAuto, "auto"}};
+}  // namespace
+
+const char* to_string(AbortMode m) {
+  for (const auto& [mode, name] : kModeNames)
+    if (mode == m) return name;
+  return "";
+}
+
+AbortMode abort_mode_from_string(const std::string& n) {
+  for (const auto& [mode, name] : kModeNames)
+    if (n == name) return mode;
+  return AbortMode::kLaunchSite;
+}
+
+const char* to_string(AbortFailure f) {
+  return f == AbortFailure::kOrbiterEngineOut ? "orbiter_engine_out" : "booster_shutdown";
 }
 
 }  // namespace lass::api

@@ -13,5 +13,9 @@ const char* to_string(RunStatus s);                                // completed 
 std::string termination_reason_string(const SimulationResult& r);  // "initia: why" for INITIA
 const char* to_string(AbortOutcome o);                 // success | miss | loss ("" before judged)
 std::optional<std::string> to_string(CutoffReason c);  // tgo | fuel, nothing before a cut-off
+// launch_site | downrange | orbit | auto: the scenario's abort/mode, and back ("" -> launch_site).
+const char* to_string(AbortMode m);
+AbortMode abort_mode_from_string(const std::string& name);
+const char* to_string(AbortFailure f);  // booster_shutdown | orbiter_engine_out
 
 }  // namespace lass::api

@@ -163,9 +163,32 @@ std::vector<FieldSpec> launch_fields() {
             "ABTT, abort command time since liftoff; must lie within the powered flight")
           .range(0, true, kMaxAscentS, false)
           .def(150.0),
-      one_of("abort/mode", {"launch_site", "downrange"},
-             "KLPDR: `launch_site` (VC pitch-around) or `downrange`")
+      one_of("abort/mode", {"launch_site", "downrange", "orbit", "auto"},
+             "KLPDR: `launch_site` (a return with the VC pitch-around, to the landing site), "
+             "`downrange` (on to the landing site), `orbit` (abort to orbit: E-guidance to "
+             "orbit_target), or `auto` (the abort-mode determinator flies every candidate of "
+             "`sites` in fast time at the abort time and flies the pick; docs/aborts.md)")
           .def("launch_site"),
+      one_of("abort/failure", {"booster_shutdown", "orbiter_engine_out"},
+             "what fails at ABTT: `booster_shutdown` (before separation the booster engines go "
+             "off, then KC11 / KC12; after separation nothing fails), `orbiter_engine_out` (one "
+             "of the orbiter's engines; the abort time must follow the orbiter's ignition)")
+          .def("booster_shutdown"),
+      field("abort/orbit_target", T::kObject,
+            "abort to orbit: the lower safe orbit flown to; success = perigee at least this"),
+      field("abort/orbit_target/perigee_alt_nmi", T::kNumber, "above SRMEAN")
+          .range(0, true, kMaxAltitudeFt / kFtPerNmi, false)
+          .def(50.0),
+      field("abort/orbit_target/apogee_alt_nmi", T::kNumber, "not below perigee_alt_nmi")
+          .range(0, true, kMaxAltitudeFt / kFtPerNmi, false)
+          .def(60.0),
+      field("abort/sites", T::kObjects,
+            "mode auto: the candidate landing sites; empty = the built-in list "
+            "(data/sites/landing-sites.json, geodetic latitudes turned geocentric)")
+          .def(nlohmann::json::array()),
+      field("abort/sites/name", T::kString, "label"),
+      field("abort/sites/lat_deg", T::kNumber, "TLAT, geocentric").between(-90, 90),
+      field("abort/sites/lon_deg", T::kNumber, "TLONG, east positive").between(-360, 360),
       field("abort/landing_site", T::kObject, "TLAT, TLONG (geocentric on SRMEAN)"),
       field("abort/landing_site/name", T::kString, "label").def("KSC Shuttle Landing Facility"),
       field("abort/landing_site/lat_deg", T::kNumber, "TLAT").between(-90, 90).def(28.615),

@@ -14,6 +14,8 @@
 #include "api/json_reader.h"
 #include "api/limits.h"
 #include "api/powered_flight_cache.h"
+#include "api/result_strings.h"
+#include "api/sites_json.h"
 #include "api/vehicle_json.h"
 #include "core/abort_targeting.h"
 #include "core/constants.h"
@@ -67,6 +69,19 @@ json builtin_changes(const std::string& name) {
               {"open_loop_s", 5.0},
               {"terminal_energy", {{"velocity_fps", 3500.0}}},
               {"burnout_fit", {{"a0", 0.24077}, {"a1", 0.93563}, {"a2", -0.38781}}}}}};
+  if (name == "abort-auto")
+    // The abort-mode determinator (docs/aborts.md): the nominal launch, a booster shutdown at
+    // 120 s (where neither fixed default above succeeds), mode auto over the built-in sites; the
+    // settings both fixed defaults share (TTDI 5 s, the radial command limited to half the
+    // thrust), the rest from the determinator's profiles.
+    return {{"name", name},
+            {"abort",
+             {{"enabled", true},
+              {"time_s", 120.0},
+              {"mode", "auto"},
+              {"failure", "booster_shutdown"},
+              {"open_loop_s", 5.0},
+              {"max_radial_fraction", 0.5}}}};
   return nullptr;
 }
 
@@ -122,8 +137,11 @@ void check(JsonReader& r, const std::string& key, bool ok, double value, const s
 void read_abort(JsonReader& r, AbortConfig& a) {
   a.enabled = r.boolean_or("enabled", false);
   a.time_s = checked(r, "abort/time_s");
-  a.mode = r.one_of("mode", {"launch_site", "downrange"}) == "downrange" ? AbortMode::kDownrange
-                                                                         : AbortMode::kLaunchSite;
+  a.mode = abort_mode_from_string(r.one_of("mode", {"launch_site", "downrange", "orbit", "auto"}));
+  a.failure =
+      r.one_of("failure", {"booster_shutdown", "orbiter_engine_out"}) == "orbiter_engine_out"
+          ? AbortFailure::kOrbiterEngineOut
+          : AbortFailure::kBoosterShutdown;
   auto sub = [&](const std::string& key, auto&& read) {
     JsonReader x = r.object(key);
     if (x.is_object()) read(x);
@@ -134,6 +152,23 @@ void read_abort(JsonReader& r, AbortConfig& a) {
     a.site_lat_rad = checked(ls, "abort/landing_site/lat_deg") * kDegToRad;
     a.site_lon_rad = checked(ls, "abort/landing_site/lon_deg") * kDegToRad;
   });
+  sub("orbit_target", [&](JsonReader& ot) {
+    const double perigee = checked(ot, "abort/orbit_target/perigee_alt_nmi");
+    const double apogee = checked(ot, "abort/orbit_target/apogee_alt_nmi");
+    if (in_range(row("abort/orbit_target/apogee_alt_nmi"), apogee))
+      check(ot, "apogee_alt_nmi", apogee >= perigee, apogee, "must not be below perigee_alt_nmi");
+    a.orbit_perigee_altitude_ft = perigee * kFtPerNmi;
+    a.orbit_apogee_altitude_ft = apogee * kFtPerNmi;
+  });
+  for (JsonReader& site : r.array_of("sites")) {
+    AbortSite x;
+    x.name = site.string("name");
+    x.lat_deg = checked(site, "abort/sites/lat_deg");
+    x.lon_deg = checked(site, "abort/sites/lon_deg");
+    site.finish();
+    a.sites.push_back(x);
+  }
+  if (a.sites.empty()) a.sites = builtin_sites();
   a.intermediate_altitude_ft = checked(r, "abort/intermediate_altitude_ft");
   a.max_radial_fraction = checked(r, "abort/max_radial_fraction");
   a.open_loop_s = checked(r, "abort/open_loop_s");
@@ -198,7 +233,8 @@ std::string fnv1a_hex(const std::string& text) {
 }
 
 std::vector<std::string> builtin_scenario_names() {
-  std::vector<std::string> names = {"nominal", "abort-launch-site", "abort-downrange"};
+  std::vector<std::string> names = {"nominal", "abort-launch-site", "abort-downrange",
+                                    "abort-auto"};
   for (const auto& n : nesc_scenario_names()) names.push_back(n);  // free-flight check cases
   return names;
 }
@@ -383,19 +419,39 @@ void check_abort(const LaunchScenario& s, const Vehicle& v, const std::string& l
         << " ft/s at " << a.intermediate_altitude_ft << " ft)";
     errors.push_back({"/abort/terminal_energy", msg.str()});
   }
-  auto fly = [&] {
+  // The nominal flight's end of powered flight, or (`ignition`) its orbiter ignition.
+  auto fly = [&](bool ignition) {
     LaunchScenario nominal_flight = s;
     nominal_flight.abort.enabled = false;
     nominal_flight.post_insertion_coast_s = 0;
     const SimulationResult r = simulate(v, nominal_flight);
+    if (ignition) {
+      for (const Event& e : r.events)
+        if (e.kind == "orbiter_ignition") return e.t_s;
+      return r.end_t_s;
+    }
     return r.insertion ? r.insertion->t_s : r.end_t_s;
   };
-  const double end = launch_key.empty() ? fly() : powered_flight_cache().end_s(launch_key, fly);
+  auto cached = [&](bool ignition) {
+    auto f = [&] { return fly(ignition); };
+    return launch_key.empty() ? f()
+                              : powered_flight_cache().end_s(
+                                    ignition ? launch_key + "\n#orbiter_ignition" : launch_key, f);
+  };
+  const double end = cached(false);
   if (!(a.time_s > 0 && a.time_s < end)) {
     std::ostringstream msg;
     msg << a.time_s << ": the abort time must lie within the powered flight (0, " << end
         << ") s of this scenario";
     errors.push_back({"/abort/time_s", msg.str()});
+  } else if (a.failure == AbortFailure::kOrbiterEngineOut) {
+    const double ignition = cached(true);
+    if (!(a.time_s > ignition)) {
+      std::ostringstream msg;
+      msg << a.time_s << ": an orbiter engine can fail only after the orbiter's ignition at "
+          << ignition << " s (failure orbiter_engine_out)";
+      errors.push_back({"/abort/time_s", msg.str()});
+    }
   }
 }
 

@@ -17,7 +17,12 @@ std::string limit_breach_text(const LimitBreach& b);
 // A number with one decimal, as the outcome reasons and the abort events print it.
 std::string fmt1(double v);
 
-// Sets a.outcome and a.outcome_reason from the summary, the criteria of `c`, the orbiter's
+// The fixed vocabulary of AbortSummary::cause (a coverage study's gap reasons, docs/aborts.md):
+// dynamic_pressure_over_limit, heating_over_limit, normal_load_over_limit, q_alpha_over_limit
+// (an orbiter limit broken, the first), ground_impact, loss_of_control, time_limit, diverged (no
+// terminal state), over_landing_weight, site_out_of_glide_range (terminal state too far),
+// terminal_altitude_outside_window, orbit_perigee_too_low (abort to orbit short of its target).
+// Sets a.outcome, a.outcome_reason and a.cause from the summary, the criteria of `c`, the orbiter's
 // limits and how the run ended. In this order: a limit broken on the way (the first one, loss),
 // no terminal state (loss, how the run ended), the terminal weight above the maximum landing
 // weight (loss), the scenario's load limit (loss), range and altitude window (miss).

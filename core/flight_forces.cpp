@@ -22,7 +22,7 @@ bool same_bits(const EulerAngles& a, const EulerAngles& b) {
 double insertion_fraction(const FlightContext& c, const FlightState& s, const BodyLoads& thrust,
                           InsertionTest& insertion, ThrustStep& out) {
   const double dt = c.sc.minor_step_s;
-  const double target = c.init.targets.target_velocity_fps;
+  const double target = s.guidance.targets().target_velocity_fps;  // INITIA's, or abort to orbit's
   RigidBodyState full = s.body;
   SeedIntegrator i1 = s.seed;
   RigidBodyState coast = s.body;
@@ -69,6 +69,7 @@ ThrustSum unlimited_thrust(const FlightState& s, const Environment& en) {
   cmd.pitch_gimbal_rad = s.ap.pitch_gimbals();
   cmd.yaw_gimbal_rad = s.ap.yaw_gimbals();
   cmd.throttle = 1.0;
+  cmd.engine_factor = engine_factors(s);
   return total_thrust(s.cfg->engines, en.atmosphere.pressure_psf, en.mass.cg_ft, cmd);
 }
 

@@ -5,7 +5,9 @@
 // run: it flies on exactly as the original would (Simulation::fork, the abort sweep).
 
 #include <Eigen/Core>
+#include <array>
 #include <optional>
+#include <span>
 
 #include "core/abort_guidance.h"
 #include "core/aero.h"
@@ -67,6 +69,10 @@ struct FlightState {
   double mass_slug = 0;
   double propellant_slug = 0;  // of the burning stage
   double throttle = 1.0;
+  // P_E(i) of 5.7.3.1 once an orbiter engine has failed (abort failure orbiter_engine_out); before
+  // that every engine runs and the thrust sums take no factors (bit-identical to the seed's).
+  bool engine_out = false;
+  std::array<double, kMaxEngines> engine_factor{};
   double unlimited_thrust_accel_fps2 = 0;
   double thrust_accel_fps2 = 0;
   double accel_g = 0;
@@ -88,6 +94,9 @@ struct FlightState {
   InsertionTest insertion;
   bool thrust_limit_seen = false, eguidance_seen = false, closed_loop_seen = false;
   bool abort_commanded = false;
+  // The determinator's decision (mode auto), made just before the abort is commanded; moved into
+  // the abort summary by the command.
+  std::optional<AbortDecision> abort_decision;
   bool dump_started = false, dump_ended = false;  // the propellant dump after an abort cut-off
   bool energy_before_glide_seen = false;          // the terminal energy reached outside a glide
   double settle_until_s = 0;                      // attitude-error peaks count as settled from here
@@ -97,5 +106,11 @@ struct FlightState {
 
   SimulationResult result;
 };
+
+// The engine factors to hand the thrust sums: empty while every engine runs.
+inline std::span<const double> engine_factors(const FlightState& s) {
+  if (!s.engine_out) return {};
+  return {s.engine_factor.data(), static_cast<std::size_t>(s.cfg->engines.count())};
+}
 
 }  // namespace lass

@@ -283,4 +283,11 @@ GuidanceOutput LaunchGuidance::update(const GuidanceInput& in) {
   return last_;
 }
 
+void LaunchGuidance::retarget(const LaunchTargets& targets, double time_s) {
+  targets_ = targets;
+  config_.pitch_profile_cutoff_s = std::min(config_.pitch_profile_cutoff_s, time_s);
+  frozen_ = false;
+  has_solution_ = false;
+}
+
 }  // namespace lass

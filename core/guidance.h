@@ -104,6 +104,10 @@ class LaunchGuidance {
   const GuidanceOutput& last() const { return last_; }
   const LaunchTargets& targets() const { return targets_; }
 
+  // Abort to orbit: E-guidance to `targets` from `time_s` on (the pitch profile ends there if it
+  // has not yet); the T_GO estimate is kept as the first guess of the new solution.
+  void retarget(const LaunchTargets& targets, double time_s);
+
  private:
   // Plumbline velocity to be gained with the gravity term for t_go, in platform coordinates.
   Eigen::Vector3d velocity_to_be_gained(const Eigen::Matrix3d& plumb, const Eigen::Vector3d& v_p,

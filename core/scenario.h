@@ -5,6 +5,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "core/constants.h"
 #include "core/earth.h"
@@ -15,7 +16,22 @@ namespace lass {
 
 enum class AutopilotKind { kIdeal, kConventional };  // KAUT: AUTOP1 + ACC, or AUTOP2 + Z2
 
-enum class AbortMode { kLaunchSite, kDownrange };  // KLPDR
+// KLPDR, and the two modes the seed does not have: abort to orbit (E-guidance to a lower orbit
+// on what is left) and auto (the abort-mode determinator, core/abort_modes.h, picks one of the
+// others by fast-time flights at the abort time).
+enum class AbortMode { kLaunchSite, kDownrange, kOrbit, kAuto };
+
+// What fails at ABTT. Booster shutdown (5.1): before separation the booster engines go off and
+// the separation sequence follows; after separation nothing fails (a commanded abort). Orbiter
+// engine out: one of the orbiter's engines fails (valid once the orbiter has ignited).
+enum class AbortFailure { kBoosterShutdown, kOrbiterEngineOut };
+
+// A candidate landing site of the determinator: TLAT (geocentric on SRMEAN) and TLONG, kept in
+// the degrees they are given in so that a site picked and written back reads as the same bits.
+struct AbortSite {
+  std::string name;
+  double lat_deg = 0, lon_deg = 0;
+};
 
 // The abort of 5.1 and 5.9: commanded at ABTT; before separation the booster engines are shut
 // off and the normal separation sequence follows; ABGUID steers the orbiter to TARGET's
@@ -24,6 +40,7 @@ struct AbortConfig {
   bool enabled = false;
   double time_s = 150.0;  // ABTT
   AbortMode mode = AbortMode::kLaunchSite;
+  AbortFailure failure = AbortFailure::kBoosterShutdown;
   std::string site_name = "KSC Shuttle Landing Facility";
   double site_lat_rad = 28.615 * kDegToRad;    // TLAT
   double site_lon_rad = -80.695 * kDegToRad;   // TLONG
@@ -46,6 +63,10 @@ struct AbortConfig {
   double max_range_nmi = 50.0;  // success: terminal state within this of the site
   double min_altitude_ft = 100000.0, max_altitude_ft = 150000.0;  // and in this window
   double load_limit_g = 2.5;                                      // orbiter normal load limit
+  // Abort to orbit: E-guidance to this orbit (INITIA's insertion targets at the scenario's
+  // theta_PA); success = an orbit with at least this perigee.
+  double orbit_perigee_altitude_ft = 50.0 * kFtPerNmi, orbit_apogee_altitude_ft = 60.0 * kFtPerNmi;
+  std::vector<AbortSite> sites;  // the determinator's candidate sites (auto)
 };
 
 struct LaunchScenario {

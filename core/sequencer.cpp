@@ -6,6 +6,7 @@
 #include <limits>
 #include <utility>
 
+#include "core/abort_modes.h"
 #include "core/abort_outcome.h"
 #include "core/constants.h"
 #include "core/earth.h"
@@ -97,10 +98,10 @@ class Fun {
       command_abort();
     if (s_.engines_on && s_.unlimited_thrust_accel_fps2 == 0)  // just ignited: not yet known
       s_.unlimited_thrust_accel_fps2 = unlimited_thrust(s_, s_.env).thrust_total_lbf / s_.mass_slug;
-    if (s_.abort_commanded)
+    if (s_.abort_guidance)
       abort_guidance();
     else
-      launch_guidance();
+      launch_guidance();  // also an abort to orbit
     if (s_.t == 0.0) record_sample(), s_.next_sample_t = c_.sc.sample_interval_s;
     for (int pass = 1; pass <= c_.minor_per_major && !s_.finished; ++pass) minor_cycle(pass);
   }
@@ -189,7 +190,7 @@ class Fun {
 
   void ignition() {
     const PhaseTrigger trigger =
-        s_.abort_commanded ? PhaseTrigger::kAbortIgnition : PhaseTrigger::kIgnition;
+        s_.abort_guidance ? PhaseTrigger::kAbortIgnition : PhaseTrigger::kIgnition;
     s_.phase = *next_phase(s_.phase, trigger);
     s_.engines_on = true;
     s_.settle_until_s = s_.t + kSettleS;
@@ -231,21 +232,60 @@ class Fun {
 
   // 5.1: at ABTT the abort is commanded. Before separation the booster engines are shut off and
   // the normal separation sequence follows; after separation no second shutdown is attempted.
+  // An orbiter engine out fails one engine now. An abort to orbit keeps GUIDAN, retargeted to
+  // the abort's orbit; the other modes hand over to ABGUID.
   void command_abort() {
     const AbortConfig& a = c_.sc.abort;
     s_.abort_commanded = true;
     s_.result.abort = AbortSummary{};
-    s_.result.abort->commanded_t_s = s_.t;
-    emit("abort_commanded",
-         a.mode == AbortMode::kLaunchSite ? "abort to the launch site" : "abort downrange");
-    s_.abort_guidance.emplace(abort_guidance_config(c_, s_));
+    AbortSummary& summary = *s_.result.abort;
+    summary.commanded_t_s = s_.t;
+    summary.mode_flown = a.mode;
+    summary.failure = a.failure;
+    if (a.mode != AbortMode::kOrbit) summary.site_name = a.site_name;
+    summary.decision = std::move(s_.abort_decision);
+    s_.abort_decision.reset();
+    emit("abort_commanded", abort_description(a));
     const Phase from = s_.phase;
-    s_.phase = next_phase(from, PhaseTrigger::kAbortCommanded).value_or(from);
+    if (a.failure == AbortFailure::kOrbiterEngineOut && from == Phase::kOrbiterBurn) fail_engine();
+    if (a.mode == AbortMode::kOrbit) {
+      s_.guidance.retarget(insertion_targets(c_.sc.earth, a.orbit_perigee_altitude_ft,
+                                             a.orbit_apogee_altitude_ft, c_.sc.perigee_phase_rad),
+                           s_.t);
+      if (from == Phase::kBoost) s_.phase = *next_phase(from, PhaseTrigger::kAbortCommanded);
+    } else {
+      s_.abort_guidance.emplace(abort_guidance_config(c_, s_));
+      s_.phase = next_phase(from, PhaseTrigger::kAbortCommanded).value_or(from);
+    }
     if (from == Phase::kBoost) {
       s_.engines_on = false;
       s_.cutoff_t = s_.t;
       emit("booster_cutoff", "booster engines shut off by the abort");
     }
+  }
+
+  static std::string abort_description(const AbortConfig& a) {
+    switch (a.mode) {
+      case AbortMode::kLaunchSite:
+        return "return to " + a.site_name + " (pitch-around)";
+      case AbortMode::kDownrange:
+        return "abort downrange to " + a.site_name;
+      case AbortMode::kOrbit:
+        return "abort to orbit";
+      case AbortMode::kAuto:
+        break;
+    }
+    return "abort";
+  }
+
+  // One of the orbiter's engines (the first) fails: its P_E(i) goes to 0, the others carry on.
+  void fail_engine() {
+    s_.engine_out = true;
+    s_.engine_factor.fill(0.0);
+    for (int i = 1; i < s_.cfg->engines.count(); ++i)
+      s_.engine_factor[static_cast<std::size_t>(i)] = 1.0;
+    s_.unlimited_thrust_accel_fps2 = unlimited_thrust(s_, s_.env).thrust_total_lbf / s_.mass_slug;
+    emit("engine_out", "orbiter engine 1 fails");
   }
 
   // The autopilot's pass at the state just flown, with the environment of that state (which the
@@ -258,8 +298,11 @@ class Fun {
         s_.engines_on ? engine_thrust_lbf(s_.cfg->engines, s_.env.atmosphere.pressure_psf) : 0.0;
     std::array<double, kMaxEngines> per_engine{};
     const int n = s_.cfg->engines.count();
-    for (int i = 0; i < n; ++i)
-      per_engine[static_cast<std::size_t>(i)] = per_engine_lbf * s_.throttle;
+    for (int i = 0; i < n; ++i) {
+      const auto k = static_cast<std::size_t>(i);
+      per_engine[k] = per_engine_lbf * s_.throttle;
+      if (s_.engine_out) per_engine[k] *= s_.engine_factor[k];
+    }
     AutopilotInput in;
     in.pass = pass;
     in.time_s = s_.t;
@@ -410,7 +453,16 @@ class Fun {
     r.termination_reason = reason;
     r.end_t_s = s_.t;
     if (last_sample_t_ < s_.t) record_sample();
-    if (r.abort) judge_abort(*r.abort, c_.sc.abort, c_.vehicle->orbiter_limits, reason);
+    if (r.abort) {
+      AbortSummary& a = *r.abort;
+      if (a.mode_flown == AbortMode::kOrbit && reason != TerminationReason::kGroundImpact)
+        a.orbit = r.insertion ? r.insertion->orbit
+                              : orbit_summary(s_.body.position_ft, s_.body.velocity_fps,
+                                              c_.sc.earth.mu_ft3_s2, c_.sc.earth.mean_radius_ft,
+                                              c_.pole_unit);
+      judge_abort(a, c_.sc.abort, c_.vehicle->orbiter_limits, reason);
+      a.margin = abort_margin(a, c_.sc.abort, c_.vehicle->orbiter_limits);
+    }
     r.status = status_of(reason, r.abort.has_value());
     emit("end", to_string(reason));
   }
@@ -425,7 +477,8 @@ class Fun {
     ins.orbit = orbit_summary(s_.body.position_ft, s_.body.velocity_fps, c_.sc.earth.mu_ft3_s2,
                               c_.sc.earth.mean_radius_ft, c_.pole_unit);
     ins.propellant_remaining_lb = s_.propellant_slug * kG0Fps2;
-    ins.velocity_error_fps = s_.body.velocity_fps.norm() - c_.init.targets.target_velocity_fps;
+    ins.velocity_error_fps =
+        s_.body.velocity_fps.norm() - s_.guidance.targets().target_velocity_fps;
     s_.result.insertion = ins;
     emit_at(ins.t_s, "insertion", "orbiter engine cut-off on the velocity test of 5.1");
   }
@@ -528,6 +581,13 @@ struct Simulation::Impl {
   double last_sample_t = -std::numeric_limits<double>::infinity();
 
   Fun fun() { return Fun(context, *state, on_sample, on_event, *keep_samples, last_sample_t); }
+
+  // A mode auto abort whose time has come and that is not yet decided.
+  bool auto_abort_due() const {
+    const AbortConfig& a = context.sc.abort;
+    return state && !state->finished && a.enabled && a.mode == AbortMode::kAuto &&
+           !state->abort_commanded && state->t >= a.time_s - kScheduleToleranceS;
+  }
 };
 
 Simulation::Simulation(const Vehicle& vehicle, const LaunchScenario& scenario)
@@ -566,7 +626,82 @@ double Simulation::time_s() const {
   return impl_->state ? impl_->state->t : 0.0;
 }
 void Simulation::step_major() {
-  if (impl_->state) impl_->fun().major_cycle();
+  if (!impl_->state) return;
+  if (impl_->auto_abort_due()) {
+    // Decide, then fly the pick as the fixed-mode abort it is (the same flight, bit for bit).
+    AbortDecision d = evaluate_abort_modes(impl_->context.sc.abort);
+    impl_->context.sc.abort = d.candidates[d.chosen].config;
+    impl_->state->abort_decision = std::move(d);
+  }
+  impl_->fun().major_cycle();
+}
+
+AbortDecision Simulation::evaluate_abort_modes(const AbortConfig& request) const {
+  AbortDecision d;
+  if (!impl_->state) return d;
+  const FlightState& s = *impl_->state;
+  const Sample here = readout_sample(impl_->context, s);
+  const GroundPoint ground{here.lat_rad, here.lon_rad, here.compass_heading_rad};
+  const bool due = request.enabled && s.t >= request.time_s - kScheduleToleranceS;
+  for (AbortCandidate c : abort_candidates(request, ground)) {
+    AbortConfig& cfg = c.config;
+    cfg.enabled = true;
+    if (!due) cfg.time_s = s.t;  // commanded at the copy's next major cycle
+    auto copy = std::make_unique<Impl>(*impl_);
+    copy->context.sc.abort = cfg;
+    copy->state->result.samples.clear();
+    copy->state->abort_decision.reset();
+    Simulation sim(std::move(copy));
+    sim.keep_samples = false;
+    const SimulationResult r = sim.run();
+    c.range_to_site_nmi = c.terminal_altitude_ft = std::numeric_limits<double>::quiet_NaN();
+    if (r.abort) {
+      c.outcome = r.abort->outcome;
+      c.outcome_reason = r.abort->outcome_reason;
+      c.margin = r.abort->margin;
+      if (r.abort->terminal_reached) {
+        c.range_to_site_nmi = r.abort->terminal_range_to_site_nmi;
+        c.terminal_altitude_ft = r.abort->terminal_altitude_ft;
+      }
+    } else {
+      c.outcome = AbortOutcome::kLoss;
+      c.outcome_reason = "the run ended before the abort";
+      c.margin = -1;
+    }
+    d.candidates.push_back(std::move(c));
+  }
+  d.chosen = choose_candidate(d.candidates);
+  return d;
+}
+
+bool Simulation::powered_flight() const {
+  if (!impl_->state || impl_->state->finished) return false;
+  const FlightState& s = *impl_->state;
+  switch (s.phase) {
+    case Phase::kBoost:
+    case Phase::kStaging:
+    case Phase::kOrbiterCoast:
+    case Phase::kOrbiterBurn:
+    case Phase::kAbortBurn:
+      return true;
+    case Phase::kOrbitCoast:
+    case Phase::kAbortCoast:
+      break;
+  }
+  return false;
+}
+
+std::string Simulation::command_abort_now(AbortConfig abort) {
+  if (!powered_flight()) return "powered flight has ended";
+  FlightState& s = *impl_->state;
+  if (s.abort_commanded || (impl_->context.sc.abort.enabled && impl_->auto_abort_due()))
+    return "an abort is already commanded";
+  if (abort.failure == AbortFailure::kOrbiterEngineOut && s.phase != Phase::kOrbiterBurn)
+    return "an orbiter engine can fail only while the orbiter's engines burn";
+  abort.enabled = true;
+  abort.time_s = s.t;
+  impl_->context.sc.abort = std::move(abort);
+  return {};
 }
 const SimulationResult& Simulation::result() const {
   return impl_->state ? impl_->state->result : impl_->failed;

@@ -11,6 +11,7 @@
 
 #include <functional>
 #include <memory>
+#include <string>
 
 #include "core/scenario.h"
 #include "core/simulation_result.h"
@@ -46,6 +47,20 @@ class Simulation {
   // an abort sweep flies the shared part once (api/sweep.cpp).
   std::unique_ptr<Simulation> fork(const AbortConfig& abort) const;
   bool abort_commanded() const;
+
+  // The abort-mode determinator (core/abort_modes.h) at the present state: every candidate block
+  // of abort_candidates(request, here) flown to its end in fast time on a copy of the state, as
+  // if commanded now, and the one choose_candidate picks. Leaves this run as it was. A mode
+  // `auto` abort makes this decision itself when its time comes and flies the pick.
+  AbortDecision evaluate_abort_modes(const AbortConfig& request) const;
+
+  // Powered flight: from liftoff to the insertion (or abort) cut-off.
+  bool powered_flight() const;
+  // Commands `abort` now (at the next major cycle; mode auto decides then): an abort called
+  // during the flight, not at a preselected time. Empty when accepted; otherwise why not (powered
+  // flight has ended, an abort is already commanded, an orbiter engine cannot fail before the
+  // orbiter's ignition), and nothing changed.
+  std::string command_abort_now(AbortConfig abort);
 
  private:
   struct Impl;

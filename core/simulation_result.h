@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/initia.h"
+#include "core/scenario.h"
 
 namespace lass {
 
@@ -118,9 +119,33 @@ struct LimitBreach {
   double t_s = 0;
 };
 
+// One candidate the abort-mode determinator flew in fast time (core/abort_modes.h).
+struct AbortCandidate {
+  AbortConfig config;  // the fixed-mode abort block flown (mode, site, searched parameters)
+  // What made it from the request: the site (into the request's sites) and the profile (into
+  // abort_profiles()); empty for the abort to orbit.
+  std::optional<std::size_t> site_index, profile_index;
+  AbortOutcome outcome = AbortOutcome::kPending;
+  std::string outcome_reason;
+  double range_to_site_nmi = 0, terminal_altitude_ft = 0;  // NaN: no terminal state
+  double margin = 0;  // abort_margin: > 0 inside every criterion, < 0 short of one
+};
+
+// The determinator's decision: every candidate flown and the one picked.
+struct AbortDecision {
+  std::vector<AbortCandidate> candidates;
+  std::size_t chosen = 0;
+};
+
 // The abort of 5.1 / 5.9 and how it ended (study objective 2.2 d).
 struct AbortSummary {
   double commanded_t_s = 0;
+  AbortMode mode_flown = AbortMode::kLaunchSite;  // never kAuto: what was flown
+  AbortFailure failure = AbortFailure::kBoosterShutdown;
+  std::string site_name;                  // flown to; empty for an abort to orbit
+  std::optional<AbortDecision> decision;  // mode auto: the candidates weighed
+  std::optional<OrbitSummary> orbit;      // abort to orbit: the orbit at the end of the burn
+  double margin = 0;                      // abort_margin of this outcome
   std::optional<double> cutoff_t_s;
   CutoffReason cutoff_reason = CutoffReason::kNone;
   bool terminal_reached = false;
@@ -134,6 +159,7 @@ struct AbortSummary {
   std::optional<LimitBreach> limit_broken;  // the first limit broken, judged at the end
   AbortOutcome outcome = AbortOutcome::kPending;
   std::string outcome_reason;  // why, for a reader
+  const char* cause = "";      // a miss's or loss's physical cause (abort_outcome.h), "" success
 };
 
 struct SimulationResult {
