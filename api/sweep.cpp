@@ -1,5 +1,6 @@
 #include "api/sweep.h"
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstdio>
@@ -8,6 +9,7 @@
 #include <mutex>
 #include <thread>
 
+#include "api/abort_json.h"
 #include "api/csv_writer.h"
 #include "api/errors.h"
 #include "api/result_strings.h"
@@ -33,6 +35,8 @@ SweepRow sweep_row(double abort_time_s, const SimulationResult& r) {
     row.outcome = "loss";
     row.outcome_reason = "no abort: the run ended first (" + termination_reason_string(r) + ")";
     row.range_to_site_nmi = row.terminal_altitude_ft = nan;
+    row.cause = "no_abort";
+    row.margin = -1;
     return row;
   }
   const AbortSummary& a = *r.abort;
@@ -43,6 +47,19 @@ SweepRow sweep_row(double abort_time_s, const SimulationResult& r) {
   row.max_accel_g = a.max_accel_g;
   row.max_q_psf = a.max_q_psf;
   row.max_alpha_deg = a.max_alpha_rad * kRadToDeg;
+  row.mode_flown = to_string(a.mode_flown);
+  row.site_name = a.site_name;
+  row.cause = a.cause;
+  row.margin = a.margin;
+  row.settings = abort_settings(a);
+  if (a.decision)
+    for (const AbortCandidate& c : a.decision->candidates) {
+      if (c.outcome != AbortOutcome::kSuccess) continue;
+      bool& available = c.config.mode == AbortMode::kOrbit       ? row.orbit_available
+                        : c.config.mode == AbortMode::kDownrange ? row.downrange_available
+                                                                 : row.launch_site_available;
+      available = true;
+    }
   return row;
 }
 
@@ -120,6 +137,66 @@ SweepResult run_sweep(const LoadedScenario& base, double from_s, double to_s, do
   return out;
 }
 
+namespace {
+
+// The boundaries of a mode auto sweep (rows in time order; none when no row has a decision).
+std::vector<SweepBoundary> boundaries_of(const std::vector<SweepRow>& rows) {
+  std::vector<SweepBoundary> out;
+  const SweepRow* last_return = nullptr;
+  const SweepRow *first_dr = nullptr, *last_dr = nullptr, *press = nullptr;
+  for (const SweepRow& r : rows) {
+    if (r.launch_site_available) last_return = &r;
+    if (r.downrange_available) {
+      if (!first_dr) first_dr = &r;
+      last_dr = &r;
+    }
+    if (!r.orbit_available)
+      press = nullptr;
+    else if (!press)
+      press = &r;
+  }
+  if (last_return) out.push_back({"negative_return", last_return->abort_time_s});
+  if (first_dr) out.push_back({"first_downrange", first_dr->abort_time_s});
+  if (last_dr) out.push_back({"last_downrange", last_dr->abort_time_s});
+  if (press) out.push_back({"press_to_orbit", press->abort_time_s});
+  std::stable_sort(out.begin(), out.end(),
+                   [](const SweepBoundary& a, const SweepBoundary& b) { return a.t_s < b.t_s; });
+  return out;
+}
+
+// Runs of consecutive rows that are not a success; the reason the most common cause among them
+// (the earliest on a tie), the margin the best.
+std::vector<SweepGap> gaps_of(const std::vector<SweepRow>& rows) {
+  std::vector<SweepGap> out;
+  std::size_t i = 0;
+  while (i < rows.size()) {
+    if (rows[i].outcome == "success") {
+      ++i;
+      continue;
+    }
+    std::size_t j = i;
+    std::vector<std::pair<std::string, int>> counts;
+    double margin = -std::numeric_limits<double>::infinity();
+    for (; j < rows.size() && rows[j].outcome != "success"; ++j) {
+      margin = std::max(margin, rows[j].margin);
+      auto it = std::find_if(counts.begin(), counts.end(),
+                             [&](const auto& c) { return c.first == rows[j].cause; });
+      if (it == counts.end())
+        counts.emplace_back(rows[j].cause, 1);
+      else
+        ++it->second;
+    }
+    const auto most =
+        std::max_element(counts.begin(), counts.end(),
+                         [](const auto& a, const auto& b) { return a.second < b.second; });
+    out.push_back({rows[i].abort_time_s, rows[j - 1].abort_time_s, most->first, margin});
+    i = j;
+  }
+  return out;
+}
+
+}  // namespace
+
 void summarize(SweepResult& out) {
   out.success = out.miss = out.loss = 0;
   out.success_intervals.clear();
@@ -135,6 +212,11 @@ void summarize(SweepResult& out) {
       open = false;
     }
   }
+  out.intact_fraction =
+      out.rows.empty() ? 0.0
+                       : static_cast<double>(out.success) / static_cast<double>(out.rows.size());
+  out.boundaries = boundaries_of(out.rows);
+  out.gaps = gaps_of(out.rows);
 }
 
 json sweep_row_to_json(const SweepRow& r) {
@@ -146,7 +228,16 @@ json sweep_row_to_json(const SweepRow& r) {
           {"terminal_altitude_ft", num(r.terminal_altitude_ft)},
           {"max_accel_g", r.max_accel_g},
           {"max_q_psf", r.max_q_psf},
-          {"max_alpha_deg", r.max_alpha_deg}};
+          {"max_alpha_deg", r.max_alpha_deg},
+          {"mode_flown", r.mode_flown},
+          {"site_name", r.site_name.empty() ? json(nullptr) : json(r.site_name)},
+          {"cause", r.cause},
+          {"margin", r.margin},
+          {"settings", r.settings},
+          {"available",
+           {{"launch_site", r.launch_site_available},
+            {"downrange", r.downrange_available},
+            {"orbit", r.orbit_available}}}};
 }
 
 SweepRow sweep_row_from_json(const json& j) {
@@ -164,6 +255,16 @@ SweepRow sweep_row_from_json(const json& j) {
   r.max_accel_g = num("max_accel_g");
   r.max_q_psf = num("max_q_psf");
   r.max_alpha_deg = num("max_alpha_deg");
+  r.mode_flown = j.value("mode_flown", "");
+  const auto site = j.find("site_name");
+  r.site_name = site != j.end() && site->is_string() ? site->get<std::string>() : "";
+  r.cause = j.value("cause", "");
+  r.margin = num("margin");
+  r.settings = j.value("settings", json::object());
+  const json available = j.value("available", json::object());
+  r.launch_site_available = available.value("launch_site", false);
+  r.downrange_available = available.value("downrange", false);
+  r.orbit_available = available.value("orbit", false);
   return r;
 }
 
@@ -172,13 +273,21 @@ json sweep_to_json(const SweepResult& s) {
   for (const auto& r : s.rows) rows.push_back(sweep_row_to_json(r));
   json intervals = json::array();
   for (const auto& [a, b] : s.success_intervals) intervals.push_back({a, b});
+  json boundaries = json::array(), gaps = json::array();
+  for (const auto& b : s.boundaries) boundaries.push_back({{"name", b.name}, {"t_s", b.t_s}});
+  for (const auto& g : s.gaps)
+    gaps.push_back(
+        {{"from_s", g.from_s}, {"to_s", g.to_s}, {"reason", g.reason}, {"margin", g.margin}});
   json out{{"rows", rows},
            {"summary",
             {{"cases", s.rows.size()},
              {"success", s.success},
              {"miss", s.miss},
              {"loss", s.loss},
-             {"success_intervals", intervals}}}};
+             {"success_intervals", intervals},
+             {"intact_fraction", s.intact_fraction},
+             {"boundaries", boundaries},
+             {"gaps", gaps}}}};
   if (!s.complete) {
     out["summary"]["complete"] = false;
     out["summary"]["cases_total"] = s.cases_total;
@@ -190,13 +299,15 @@ std::string sweep_csv(const SweepResult& s) {
   std::string out;
   CsvWriter csv(out);
   for (const char* key : {"abort_time_s", "outcome", "range_to_site_nmi", "terminal_altitude_ft",
-                          "max_accel_g", "max_q_psf", "max_alpha_deg", "outcome_reason"})
+                          "max_accel_g", "max_q_psf", "max_alpha_deg", "outcome_reason",
+                          "mode_flown", "site_name", "cause", "margin"})
     csv.text(key);
   csv.end_row();
   for (const auto& r : s.rows) {
     csv.number(r.abort_time_s).text(r.outcome).number(r.range_to_site_nmi);
     csv.number(r.terminal_altitude_ft).number(r.max_accel_g).number(r.max_q_psf);
-    csv.number(r.max_alpha_deg).text(r.outcome_reason).end_row();
+    csv.number(r.max_alpha_deg).text(r.outcome_reason).text(r.mode_flown).text(r.site_name);
+    csv.text(r.cause).number(r.margin).end_row();
   }
   return out;
 }

@@ -20,12 +20,39 @@ struct SweepRow {
   std::string outcome, outcome_reason;
   double range_to_site_nmi = 0, terminal_altitude_ft = 0;  // NaN when no terminal state
   double max_accel_g = 0, max_q_psf = 0, max_alpha_deg = 0;
+  // The abort flown (for mode auto the determinator's pick), its physical cause of a miss or
+  // loss (abort_outcome.h's vocabulary, "" for a success), its margin, its settings.
+  std::string mode_flown, site_name, cause;
+  double margin = 0;
+  nlohmann::json settings = nlohmann::json::object();
+  // Mode auto: whether any candidate of each mode succeeded (the boundaries' inputs).
+  bool launch_site_available = false, downrange_available = false, orbit_available = false;
+};
+
+// A named abort boundary of a coverage study, as the Shuttle's abort mode boundary charts name
+// them (docs/aborts.md): negative_return (the last abort time a return succeeds), first_downrange
+// and last_downrange (the first and last a downrange abort does), press_to_orbit (from here on an
+// abort to orbit succeeds at every later time of the sweep).
+struct SweepBoundary {
+  std::string name;
+  double t_s = 0;
+};
+
+// Consecutive abort times with no intact abort, with the physical cause of the flown (best)
+// candidate's loss that is most common over them and the best margin among them.
+struct SweepGap {
+  double from_s = 0, to_s = 0;
+  std::string reason;
+  double margin = 0;
 };
 
 struct SweepResult {
   std::vector<SweepRow> rows;  // by abort time; the first rows of the range when not complete
   int success = 0, miss = 0, loss = 0;                       // over `rows`
   std::vector<std::pair<double, double>> success_intervals;  // [t0, t1] of consecutive successes
+  double intact_fraction = 0;                                // success / rows
+  std::vector<SweepBoundary> boundaries;                     // in time order (mode auto)
+  std::vector<SweepGap> gaps;                                // every abort time lost, in order
   bool complete = true;         // false: stopped before every case of the range was flown
   std::size_t cases_total = 0;  // cases of the range (rows.size() when complete)
 };

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <utility>
 
+#include "core/abort_outcome.h"
 #include "core/constants.h"
 #include "core/earth.h"
 
@@ -101,7 +102,7 @@ double abort_margin(const AbortSummary& a, const AbortConfig& c, const OrbiterLi
   if (a.mode_flown == AbortMode::kOrbit) {
     if (!a.orbit) return -1.0;
     const double target = c.orbit_perigee_altitude_ft;
-    return std::min(m, (a.orbit->perigee_alt_ft - target) / target);
+    return std::min(m, (a.orbit->perigee_alt_ft - target + kOrbitPerigeeToleranceFt) / target);
   }
   if (!a.terminal_reached) return -1.0;
   below(a.terminal_weight_lb, limits.max_landing_weight_lb);

@@ -68,7 +68,7 @@ void judge_orbit(AbortSummary& a, const AbortConfig& c, TerminationReason reason
   }
   const double perigee_nmi = a.orbit->perigee_alt_ft / kFtPerNmi;
   const double target_nmi = c.orbit_perigee_altitude_ft / kFtPerNmi;
-  if (a.orbit->perigee_alt_ft >= c.orbit_perigee_altitude_ft) {
+  if (a.orbit->perigee_alt_ft >= c.orbit_perigee_altitude_ft - kOrbitPerigeeToleranceFt) {
     a.outcome = AbortOutcome::kSuccess;
     a.outcome_reason =
         "orbit with perigee " + fmt1(perigee_nmi) + " nmi (target " + fmt1(target_nmi) + " nmi)";

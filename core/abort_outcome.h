@@ -5,6 +5,8 @@
 
 #include <string>
 
+#include "core/constants.h"
+
 #include "core/scenario.h"
 #include "core/simulation_result.h"
 #include "core/vehicle.h"
@@ -13,6 +15,10 @@ namespace lass {
 
 // "dynamic pressure 797.0 psf above the limit 500.0 psf at 312.0 s": the breach for a reader.
 std::string limit_breach_text(const LimitBreach& b);
+
+// An abort to orbit succeeds with a perigee this far below its target or above (E-guidance aims
+// at the target itself; the insertion cut-off leaves a few hundred feet either side).
+inline constexpr double kOrbitPerigeeToleranceFt = 0.1 * kFtPerNmi;
 
 // A number with one decimal, as the outcome reasons and the abort events print it.
 std::string fmt1(double v);

@@ -2,8 +2,11 @@
 #include "core/autopilot_ideal.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
+
+#include "core/propulsion.h"
 
 namespace lass {
 namespace {
@@ -13,7 +16,46 @@ int sgn(double x) {
   return x >= 0 ? 1 : -1;
 }
 
+// The one engine of a cluster still giving thrust (an engine out of two), or -1.
+int lone_engine(std::span<const double> thrust_lbf) {
+  int running = 0, index = -1;
+  for (std::size_t i = 0; i < thrust_lbf.size(); ++i)
+    if (thrust_lbf[i] > 0) ++running, index = static_cast<int>(i);
+  return thrust_lbf.size() >= 2 && running == 1 ? index : -1;
+}
+
 }  // namespace
+
+// A lone engine off the X-Z plane (an engine out of the orbiter's two) has two gimbal angles for
+// three moments. Its gimbals make pitch and yaw, solved as an engine on the plane (y = 0: no roll
+// differential) with the yaw its offset y_i makes, -y_i F_x, taken out of the command (F_x of the
+// last solution: converges in a few passes); the orbiter's RCS makes roll, the command less the
+// roll y_i F_z the engine's pitch gimbal couples in (M_real = M_plane + y_i e_Y x F).
+void IdealAutopilot::one_engine_left(const EngineSet& engines, int lone, double thrust_lbf,
+                                     const Eigen::Vector3d& cg_ft, const Eigen::Vector3d& moment,
+                                     AutopilotOutput& out) const {
+  const Eigen::Vector3d at = engines.positions_ft[static_cast<std::size_t>(lone)];
+  const double y = at.y();
+  EngineSet one = engines;
+  one.positions_ft = {Eigen::Vector3d(at.x(), 0.0, at.z())};
+  const std::array<double, 1> thrust = {thrust_lbf};
+  GimbalSolution g;
+  double fx = thrust_lbf;
+  for (int pass = 0; pass < 3; ++pass) {
+    g = solve_gimbals(one, thrust, cg_ft, Eigen::Vector3d(0.0, moment.y(), moment.z() + y * fx),
+                      p_.gimbal);
+    fx = thrust_lbf * std::cos(g.pitch_rad[0]) * std::cos(g.yaw_rad[0]);
+  }
+  const auto k = static_cast<std::size_t>(lone);
+  out.pitch_gimbal_rad[k] = g.pitch_rad[0];
+  out.yaw_gimbal_rad[k] = g.yaw_rad[0];
+  out.pitch_gimbal_saturated = g.pitch_saturated;
+  out.yaw_gimbal_saturated = g.yaw_saturated;
+  out.moment_unreachable = g.moment_unreachable;
+  const Eigen::Vector3d f = gimbaled_thrust_body(thrust_lbf, g.pitch_rad[0], g.yaw_rad[0]);
+  const Eigen::Vector3d engine_roll = thrust_moment_about_cg(at, cg_ft, f);
+  out.rcs_torque_ftlbf = Eigen::Vector3d(moment.x() - engine_roll.x(), 0.0, 0.0);
+}
 
 Eigen::Vector3d moment_for_acceleration(const MassPoint& m, const Eigen::Vector3d& a,
                                         bool product_of_inertia) {
@@ -203,9 +245,15 @@ AutopilotOutput IdealAutopilot::step(const Configuration& config, const Autopilo
     out.thrust_below_min = true;
     return out;
   }
-  const GimbalSolution g = solve_gimbals(config.engines, in.thrust_per_engine_lbf, in.mass.cg_ft,
-                                         out.commanded_moment_ftlbf + untrimmed, p_.gimbal,
-                                         gimbal_start_ ? &*gimbal_start_ : nullptr);
+  const Eigen::Vector3d moment = out.commanded_moment_ftlbf + untrimmed;
+  if (const int lone = lone_engine(in.thrust_per_engine_lbf); lone >= 0) {
+    one_engine_left(config.engines, lone, in.thrust_per_engine_lbf[static_cast<std::size_t>(lone)],
+                    in.mass.cg_ft, moment, out);
+    return out;
+  }
+  const GimbalSolution g =
+      solve_gimbals(config.engines, in.thrust_per_engine_lbf, in.mass.cg_ft, moment, p_.gimbal,
+                    gimbal_start_ ? &*gimbal_start_ : nullptr);
   gimbal_start_ = g.common();
   out.too_many_engines = g.too_many_engines;
   out.pitch_gimbal_rad = g.pitch_rad;

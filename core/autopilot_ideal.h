@@ -82,6 +82,10 @@ class IdealAutopilot {
   const IdealAutopilotParams& params() const { return p_; }
 
  private:
+  // The gimbals of a lone engine (the other out) and the RCS roll (autopilot_ideal.cpp).
+  void one_engine_left(const EngineSet& engines, int lone, double thrust_lbf,
+                       const Eigen::Vector3d& cg_ft, const Eigen::Vector3d& moment,
+                       AutopilotOutput& out) const;
   // ACC for one axis on pass index ij (0..4) with previous index prev; returns alpha_COM(IJ).
   double acc(AccAxisState& a, int ij, int prev, bool residual, bool separated, double limit,
              bool& limited) const;

@@ -122,6 +122,7 @@ ThrustStep thrust_step(const FlightContext& c, const FlightState& s, InsertionTe
   thrust.force_lbf = u.force_body_lbf * ept;
   thrust.moment_ftlbf = u.moment_body_ftlbf * ept;
   double mdot = u.mass_flow_slug_s * ept;
+  if (s.engine_out) thrust.moment_ftlbf += s.ap.rcs_torque_ftlbf;  // a lone engine's roll (RCS)
   if (s.phase == Phase::kOrbiterBurn)
     fraction = std::min(fraction, insertion_fraction(c, s, thrust, insertion, out));
   bool tgo_cut = false;
