@@ -299,15 +299,15 @@ std::string sweep_csv(const SweepResult& s) {
   std::string out;
   CsvWriter csv(out);
   for (const char* key : {"abort_time_s", "outcome", "range_to_site_nmi", "terminal_altitude_ft",
-                          "max_accel_g", "max_q_psf", "max_alpha_deg", "outcome_reason",
-                          "mode_flown", "site_name", "cause", "margin"})
+                          "max_accel_g", "max_q_psf", "max_alpha_deg", "mode_flown", "site_name",
+                          "cause", "margin", "outcome_reason"})
     csv.text(key);
   csv.end_row();
   for (const auto& r : s.rows) {
     csv.number(r.abort_time_s).text(r.outcome).number(r.range_to_site_nmi);
     csv.number(r.terminal_altitude_ft).number(r.max_accel_g).number(r.max_q_psf);
-    csv.number(r.max_alpha_deg).text(r.outcome_reason).text(r.mode_flown).text(r.site_name);
-    csv.text(r.cause).number(r.margin).end_row();
+    csv.number(r.max_alpha_deg).text(r.mode_flown).text(r.site_name).text(r.cause);
+    csv.number(r.margin).text(r.outcome_reason).end_row();
   }
   return out;
 }

@@ -102,7 +102,13 @@ void probe_rules(const std::vector<FieldSpec>& fields, const json& base,
                  const std::function<void(const json&)>& read) {
   using ::testing::Contains;
   using ::testing::Not;
+  std::vector<std::string> arrays;  // rows of arrays of objects: their members are item rows
+  for (const auto& f : fields)
+    if (f.type == FieldType::kObjects) arrays.push_back(f.path + "/");
   for (const auto& f : fields) {
+    if (std::any_of(arrays.begin(), arrays.end(),
+                    [&](const std::string& a) { return f.path.rfind(a, 0) == 0; }))
+      continue;  // probed with their items (abort/sites: LaunchScenarioFields.SitesAreChecked)
     const std::string p = "/" + f.path;
     auto errors = [&](const json& v) {
       return error_paths([&] { read(with_value(base, f.path, v)); });
@@ -167,9 +173,29 @@ TEST(LaunchScenarioFields, TheReaderEnforcesEveryRuleOfTheTable) {
 }
 
 TEST(LaunchScenarioFields, TheCanonicalDocumentWritesExactlyTheTablesRows) {
-  for (const char* name : {"nominal", "abort-launch-site", "abort-downrange"})
-    expect_rows_match(launch_scenario_fields(), builtin_scenario(name));
-  expect_rows_match(launch_scenario_fields(), scenario_from_json(json::object(), "t").canonical);
+  // abort/sites is empty (the built-in list) in each: its item rows are not written.
+  for (const char* name : {"nominal", "abort-launch-site", "abort-downrange", "abort-auto"})
+    expect_rows_match(launch_scenario_fields(), builtin_scenario(name), {"abort/sites/"});
+  expect_rows_match(launch_scenario_fields(), scenario_from_json(json::object(), "t").canonical,
+                    {"abort/sites/"});
+}
+
+TEST(LaunchScenarioFields, SitesAreChecked) {
+  json doc = builtin_scenario("abort-auto");
+  doc["abort"]["sites"] = {{{"name", "A"}, {"lat_deg", 30.0}, {"lon_deg", -80.0}},
+                           {{"name", "B"}, {"lat_deg", 95.0}, {"lon_deg", -80.0}},
+                           {{"name", "C"}, {"lat_deg", 10.0}, {"lon_deg", "east"}}};
+  const Errors e = read_errors([&] { scenario_from_json(doc, "t"); });
+  EXPECT_THAT(e.paths, ::testing::Contains("/abort/sites/1/lat_deg"));
+  EXPECT_THAT(e.paths, ::testing::Contains("/abort/sites/2/lon_deg"));
+  EXPECT_THAT(e.paths, ::testing::Not(::testing::Contains("/abort/sites/0/lat_deg")));
+  // Given sites replace the built-in list; none given: the built-in list (29 runways).
+  doc["abort"]["sites"] = {{{"name", "A"}, {"lat_deg", 30.0}, {"lon_deg", -80.0}}};
+  const LaunchScenario s = scenario_from_json(doc, "t").scenario;
+  ASSERT_EQ(s.abort.sites.size(), 1u);
+  EXPECT_EQ(s.abort.sites[0].lat_deg, 30.0);
+  EXPECT_EQ(scenario_from_json(builtin_scenario("abort-auto"), "t").scenario.abort.sites.size(),
+            29u);
 }
 
 TEST(LaunchScenarioFields, DefaultsAreTheNominalValuesAsWritten) {
@@ -259,7 +285,18 @@ TEST(ResultFields, ALaunchResultWritesExactlyTheTablesRows) {
     expect_rows_match(launch_result_fields(), doc, {"abort/", "insertion/"});
     if (doc["abort"].is_object())
       expect_rows_match(launch_result_fields(), doc,
-                        {"insertion/", "abort/terminal/", "abort/limit_broken/"});
+                        {"insertion/", "abort/terminal/", "abort/limit_broken/", "abort/orbit/",
+                         "abort/candidates/", "abort/settings/"});
+  }
+  // Mode auto: the candidates and the pick's settings are written in full.
+  {
+    const LoadedScenario sc = scenario_from_json(builtin_scenario("abort-auto"), "auto");
+    const json doc = result_to_json(simulate(sc.vehicle, sc.scenario), sc);
+    ASSERT_FALSE(doc["abort"]["candidates"].empty());
+    expect_rows_match(
+        launch_result_fields(), doc,
+        {"insertion/", "abort/limit_broken/", "abort/orbit/", "abort/candidates/settings/",
+         "abort/candidates/range_to_site_nmi", "abort/candidates/terminal_altitude_ft"});
     if (doc["insertion"].is_object()) expect_rows_match(launch_result_fields(), doc, {"abort/"});
   }
   // A downrange abort at 230 s breaks the heating limit: `limit_broken` is written in full.
@@ -268,7 +305,9 @@ TEST(ResultFields, ALaunchResultWritesExactlyTheTablesRows) {
   const LoadedScenario sc = scenario_from_json(lost, "lost");
   const json doc = result_to_json(simulate(sc.vehicle, sc.scenario), sc);
   ASSERT_TRUE(doc["abort"]["limit_broken"].is_object());
-  expect_rows_match(launch_result_fields(), doc, {"insertion/", "abort/terminal/"});
+  expect_rows_match(launch_result_fields(), doc,
+                    {"insertion/", "abort/terminal/", "abort/orbit/", "abort/candidates/",
+                     "abort/settings/"});
 }
 
 TEST(ResultFields, AFreeFlightResultWritesExactlyTheTablesRows) {
@@ -280,8 +319,11 @@ TEST(ResultFields, AFreeFlightResultWritesExactlyTheTablesRows) {
 }
 
 TEST(ResultFields, ASweepWritesExactlyTheTablesRows) {
-  const LoadedScenario sc = scenario_from_json(builtin_scenario("abort-launch-site"), "t");
-  SweepResult partial = run_sweep(sc, 110, 110, 5, 1);
+  // Mode auto from 20 s (lost: a gap) to 30 s (the first downrange success: a boundary).
+  const LoadedScenario sc = scenario_from_json(builtin_scenario("abort-auto"), "t");
+  SweepResult partial = run_sweep(sc, 20, 30, 5, 1);
+  ASSERT_FALSE(partial.gaps.empty());
+  ASSERT_FALSE(partial.boundaries.empty());
   expect_rows_match(sweep_result_fields(), sweep_to_json(partial),
                     {"summary/complete", "summary/cases_total"});
   partial.complete = false;

@@ -73,17 +73,30 @@ TEST(CsvCli, SweepCsvRowsEqualTheJsonRows) {
   std::getline(in, header);
   EXPECT_EQ(header,
             "abort_time_s,outcome,range_to_site_nmi,terminal_altitude_ft,max_accel_g,max_q_psf,"
-            "max_alpha_deg,outcome_reason");
+            "max_alpha_deg,mode_flown,site_name,cause,margin,outcome_reason");
+  // RFC 4180: a cell holding a comma or a quote is quoted, its quotes doubled.
+  auto cells = [](const std::string& line) {
+    std::vector<std::string> out(1);
+    bool quoted = false;
+    for (std::size_t i = 0; i < line.size(); ++i) {
+      const char c = line[i];
+      if (quoted && c == '"' && i + 1 < line.size() && line[i + 1] == '"')
+        out.back() += '"', ++i;
+      else if (c == '"')
+        quoted = !quoted;
+      else if (c == ',' && !quoted)
+        out.emplace_back();
+      else
+        out.back() += c;
+    }
+    return out;
+  };
   std::size_t n = 0;
   for (std::string line; std::getline(in, line); ++n) {
     ASSERT_LT(n, rows.size());
     const json& row = rows[n];
-    // The reason is last and may hold commas: RFC 4180 quotes it then.
-    std::vector<std::string> f;
-    std::stringstream ss(line);
-    for (int i = 0; i < 7; ++i) f.emplace_back(), std::getline(ss, f.back(), ',');
-    std::string reason;
-    std::getline(ss, reason);
+    const std::vector<std::string> f = cells(line);
+    ASSERT_EQ(f.size(), 12u) << line;
     EXPECT_EQ(std::strtod(f[0].c_str(), nullptr), row["abort_time_s"].get<double>());
     EXPECT_EQ(f[1], row["outcome"].get<std::string>());
     // A case without a terminal state is null in JSON and an empty cell in the CSV.
@@ -95,11 +108,11 @@ TEST(CsvCli, SweepCsvRowsEqualTheJsonRows) {
       else
         EXPECT_EQ(std::strtod(cell.c_str(), nullptr), row[key].get<double>()) << key;
     }
-    const std::string want = row["outcome_reason"].get<std::string>();
-    if (want.find_first_of(",\"") == std::string::npos)
-      EXPECT_EQ(reason, want);
-    else
-      EXPECT_EQ(reason.front(), '"') << reason;
+    EXPECT_EQ(f[7], row["mode_flown"].get<std::string>());
+    EXPECT_EQ(f[8], row["site_name"].is_null() ? "" : row["site_name"].get<std::string>());
+    EXPECT_EQ(f[9], row["cause"].get<std::string>());
+    EXPECT_EQ(std::strtod(f[10].c_str(), nullptr), row["margin"].get<double>());
+    EXPECT_EQ(f[11], row["outcome_reason"].get<std::string>());
   }
   EXPECT_EQ(n, rows.size());
 }
