@@ -53,20 +53,45 @@ export function abortSummary(box, abort, scenarioAbort) {
 
 const marginText = (m) => (m == null ? "—" : `${m > 0 ? "+" : ""}${fmt(m, 2)}`);
 
-// The candidates an `auto` abort weighed, the flown one marked. Hidden when there are none.
+// A JSON value with its keys sorted, to compare two settings objects.
+const canon = (v) => JSON.stringify(v, (k, x) => (x && typeof x === "object" && !Array.isArray(x) ? Object.fromEntries(Object.entries(x).sort()) : x));
+
+// The candidate flown: its mode and site, and (a site is weighed with more than one profile)
+// its settings, else its margin.
+function flownIndex(abort, rows) {
+  const same = rows.map((c, i) => [c, i]).filter(([c]) => c.mode === abort.mode_flown && (c.site_name ?? null) === (abort.site_name ?? null));
+  if (same.length <= 1) return same[0]?.[1] ?? -1;
+  const bySettings = same.find(([c]) => abort.settings && canon(c.settings) === canon(abort.settings));
+  return (bySettings ?? same.find(([c]) => c.margin === abort.margin) ?? same[0])[1];
+}
+
+// The profile of a candidate in a few words (its settings besides mode and site).
+function profile(st) {
+  if (!st) return "";
+  const p = [];
+  if (st.intermediate_altitude_ft != null) p.push(`h ${fmt(st.intermediate_altitude_ft / 1000, 0)}k ft`);
+  if (st.terminal_energy?.velocity_fps != null) p.push(`V ${fmt(st.terminal_energy.velocity_fps, 0)} ft/s`);
+  if (st.roll_deg != null) p.push(`roll ${fmt(st.roll_deg, 0)}°`);
+  return p.join(", ");
+}
+
+// The candidates an `auto` abort weighed, best margin first, the flown one marked. Hidden when
+// there are none.
 export function candidatesTable(box, abort) {
-  const rows = abort?.candidates || [];
-  box.hidden = !rows.length;
-  if (!rows.length) return box.replaceChildren();
-  const isFlown = (c) => c.mode === abort.mode_flown && (c.site_name ?? null) === (abort.site_name ?? null);
+  const all = abort?.candidates || [];
+  box.hidden = !all.length;
+  if (!all.length) return box.replaceChildren();
+  const flownAt = flownIndex(abort, all);
+  const rows = all.map((c, i) => ({ c, flown: i === flownAt })).sort((a, b) => (b.c.margin ?? -Infinity) - (a.c.margin ?? -Infinity));
   box.replaceChildren(
-    el("h2", { text: "Abort modes weighed" }),
+    el("h2", {}, "Abort modes weighed ", el("small", { text: `${all.length} candidates, best margin first` })),
     el("table", { class: "runs candidates", "data-testid": "abort-candidates" },
-      el("thead", {}, el("tr", {}, ["", "Mode", "Site", "Outcome", "Reason", "Range (nmi)", "Margin"].map((h) => el("th", { text: h })))),
-      el("tbody", {}, rows.map((c) => el("tr", { class: isFlown(c) ? "flown" : "", "data-mode": c.mode, "data-site": c.site_name ?? "", "data-flown": isFlown(c) ? "true" : "false" },
-        el("td", { text: isFlown(c) ? "▶ flown" : "" }),
+      el("thead", {}, el("tr", {}, ["", "Mode", "Site", "Profile", "Outcome", "Reason", "Range (nmi)", "Margin"].map((h) => el("th", { text: h })))),
+      el("tbody", {}, rows.map(({ c, flown: isFlown }) => el("tr", { class: isFlown ? "flown" : "", "data-mode": c.mode, "data-site": c.site_name ?? "", "data-flown": isFlown ? "true" : "false" },
+        el("td", { text: isFlown ? "▶ flown" : "" }),
         el("td", { text: modeName(c.mode) }),
         el("td", { text: c.site_name ?? "—" }),
+        el("td", { class: "reason", text: profile(c.settings) }),
         el("td", {}, el("span", { class: `pill pill-${c.outcome}`, text: c.outcome ?? "—" })),
         el("td", { class: "reason", text: c.outcome_reason ?? "" }),
         el("td", { class: "num", text: fmt(c.range_to_site_nmi, 1) }),

@@ -52,7 +52,8 @@ export async function sweepFormView(root, navigate) {
     scenario = await api.scenario(select.value);
     const a = scenario.abort || {};
     const s = a.success || {};
-    about.textContent = `Mode ${a.mode ?? "—"} to ${a.landing_site?.name ?? "—"}; success: range to site ≤ ${fmt(s.max_range_nmi, 0)} nmi, ` +
+    const what = a.mode === "auto" ? "Mode auto: the determinator picks mode and site at each abort time" : `Mode ${a.mode ?? "—"} to ${a.landing_site?.name ?? "—"}`;
+    about.textContent = `${what}; success: range to site ≤ ${fmt(s.max_range_nmi, 0)} nmi, ` +
       `altitude ${fmt(s.min_altitude_ft, 0)}–${fmt(s.max_altitude_ft, 0)} ft, peak load ≤ ${fmt(s.load_limit_g, 1)} g.`;
   }
   select.addEventListener("change", load);

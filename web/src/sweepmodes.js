@@ -12,6 +12,8 @@ const SHADES = {
   orbit: ["#26a69a", "#80cbc4"],
 };
 const SHORT = { launch_site: "RTLS", downrange: "DR", orbit: "ATO" };
+// A site's name on the band: without its parenthesis or the part after a comma.
+const shortSite = (name) => name.replace(/\s*\(.*\)\s*$/, "").replace(/,.*$/, "");
 const LOSS = "#000";
 
 // An `auto` sweep: its request's scenario says so (rows of every sweep may carry mode_flown);
@@ -59,7 +61,7 @@ export function modeChart(rows, summary, openCase) {
     const t = fmt(row.abort_time_s, 1);
     const c = colors.get(keyOf(row));
     const color = row.outcome === "loss" || !c ? LOSS : c.color;
-    const what = `${siteLabel(row.mode_flown, row.site_name)}: ${row.outcome} — ${row.outcome_reason ?? ""}`;
+    const what = `${siteLabel(row.mode_flown, row.site_name)}: ${row.outcome} — ${row.outcome_reason ?? ""}${row.cause ? ` (${pretty(row.cause)})` : ""}`;
     const b = el("button", {
       type: "button", class: `cell mode-cell outcome-${row.outcome}-mode`,
       "data-outcome": row.outcome, "data-mode": row.mode_flown ?? "", "data-site": row.site_name ?? "", "data-abort-time": row.abort_time_s,
@@ -78,7 +80,7 @@ export function modeChart(rows, summary, openCase) {
     while (j + 1 < rows.length && keyOf(rows[j + 1]) === keyOf(rows[i]) && (rows[j + 1].outcome === "loss") === (rows[i].outcome === "loss")) j += 1;
     const r = rows[i];
     if (r.outcome !== "loss" && r.mode_flown) {
-      const text = `${SHORT[r.mode_flown] ?? pretty(r.mode_flown)}${r.site_name && r.mode_flown !== "orbit" ? ` ${r.site_name}` : ""}`;
+      const text = `${SHORT[r.mode_flown] ?? pretty(r.mode_flown)}${r.site_name && r.mode_flown !== "orbit" ? ` ${shortSite(r.site_name)}` : ""}`;
       names.push(el("span", { class: "segment-name", style: `left: ${(100 * i) / rows.length}%; width: ${(100 * (j - i + 1)) / rows.length}%`, title: text, text }));
     }
     i = j + 1;
@@ -90,7 +92,7 @@ export function modeChart(rows, summary, openCase) {
   const lines = bounds.map((b, k) => {
     const x = position(times, b.t_s);
     if (x === null) return null;
-    return el("div", { class: "boundary", "data-testid": "boundary", "data-name": b.name, style: `left: ${100 * x}%; top: ${-14 * (1 + (k % 3))}px`, title: `${pretty(b.name)} at ${fmt(b.t_s, 1)} s` },
+    return el("div", { class: `boundary${x > 0.7 ? " label-left" : ""}`, "data-testid": "boundary", "data-name": b.name, style: `left: ${100 * x}%; top: ${-14 * (1 + (k % 3))}px`, title: `${pretty(b.name)} at ${fmt(b.t_s, 1)} s` },
       el("span", { text: `${pretty(b.name)} ${fmt(b.t_s, 0)} s` }));
   });
 

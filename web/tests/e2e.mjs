@@ -404,7 +404,7 @@ async function main() {
     await page.waitForSelector("[data-testid=abort-candidates]");
     const cand = await page.$$eval("[data-testid=abort-candidates] tbody tr", (rs) => rs.map((r) => ({ mode: r.dataset.mode, site: r.dataset.site, flown: r.dataset.flown })));
     const flownRows = cand.filter((c) => c.flown === "true");
-    check(cand.length === autoRun.candidates.length && flownRows.length === 1 && flownRows[0].mode === autoRun.mode_flown,
+    check(cand.length === autoRun.candidates.length && flownRows.length === 1 && flownRows[0].mode === autoRun.mode_flown && flownRows[0].site === (autoRun.site_name ?? ""),
       `the auto run at ${pick.t} s lists its ${cand.length} candidates, the flown one (${autoRun.mode_flown} ${autoRun.site_name ?? ""}) marked`);
     if (autoRun.site_name) {
       const siteLabel = await page.textContent(".map .mark-site text");
