@@ -118,14 +118,18 @@ export class AbortPanel {
     container.append(this.root);
   }
 
-  // {t_s, modes: [{mode, site_name, available, outcome, outcome_reason, margin}]}
+  // {t_s, failure?, modes: [{mode, site_name, available, outcome, outcome_reason, margin}],
+  // pick?: {mode, site_name}}
   update(frame) {
-    this.asOf.textContent = `as of T+${fmt(frame.t_s, 0)} s`;
+    const failure = frame.failure ? ` · ${FAILURES[frame.failure] ?? pretty(frame.failure)} now` : "";
+    this.asOf.textContent = `as of T+${fmt(frame.t_s, 0)} s${failure}`;
+    const pick = frame.pick;
+    const picked = (m) => pick && pick.mode === m.mode && (pick.site_name ?? null) === (m.site_name ?? null);
     this.modes.replaceChildren(...(frame.modes || []).map((m) => el("tr", {
-      "data-mode": m.mode, "data-available": String(!!m.available),
-      title: `${m.outcome ?? ""}${m.outcome_reason ? ` — ${m.outcome_reason}` : ""}`,
+      "data-mode": m.mode, "data-available": String(!!m.available), class: picked(m) ? "flown" : "",
+      title: `${m.outcome ?? ""}${m.outcome_reason ? ` — ${m.outcome_reason}` : ""}${picked(m) ? " (auto's pick)" : ""}`,
     },
-    el("td", { text: modeName(m.mode) }),
+    el("td", { text: `${picked(m) ? "▶ " : ""}${modeName(m.mode)}` }),
     el("td", { text: m.site_name ?? "—" }),
     el("td", { class: m.available ? "ok" : "bad", text: m.available ? "yes" : "no" }),
     el("td", { class: `num ${m.margin > 0 ? "ok" : m.margin < 0 ? "bad" : ""}`, text: marginText(m.margin) }))));
