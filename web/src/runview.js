@@ -75,9 +75,11 @@ export async function runView(root, id) {
   });
   const pilotBox = el("div", { class: "pilot-box" });
   const pilot = new PilotPanel(pilotBox);
-  // The live abort panel: only while the run flies and has not aborted.
+  // The live abort panel, under the map beside the pilot display: only while the run flies and
+  // has not aborted.
   const live = !TERMINAL.has(doc.status);
-  const abortPanel = live ? new AbortPanel(pilotBox, id) : null;
+  const mapCol = el("div", { class: "map-col" }, mapBox);
+  const abortPanel = live ? new AbortPanel(mapCol, id) : null;
   const candidatesBox = el("section", { class: "panel candidates-panel", "aria-label": "Abort modes weighed", hidden: true });
   const timeline = el("ol", { class: "events", "data-testid": "events" });
   const outcome = el("div", { class: "outcome", "data-testid": "outcome" });
@@ -85,7 +87,7 @@ export async function runView(root, id) {
     el("h2", { text: "Events" }), timeline, el("h2", { text: "Outcome" }), outcome);
   const chartsBox = el("section", { class: "charts-panel", "aria-label": "Time histories" },
     el("h2", {}, "Time histories ", el("small", { text: "drag to zoom, double-click to reset" })));
-  root.append(header, el("div", { class: "run-top" }, mapBox, pilotBox, eventsBox), candidatesBox, chartsBox);
+  root.append(header, el("div", { class: "run-top" }, mapCol, pilotBox, eventsBox), candidatesBox, chartsBox);
   const charts = new ChartSet(chartsBox, dict);
 
   let marks = marksOf(doc.scenario, doc.result);
