@@ -404,6 +404,27 @@ LoadedScenario scenario_from_json(const json& user_doc, const std::string& sourc
 
 namespace {
 
+// The nominal flight's (the scenario without its abort) end of powered flight, or (`ignition`)
+// its orbiter ignition: from the powered-flight cache under `launch_key` ("" flies it).
+double nominal_time_s(const LaunchScenario& s, const Vehicle& v, const std::string& launch_key,
+                      bool ignition) {
+  auto fly = [&] {
+    LaunchScenario nominal_flight = s;
+    nominal_flight.abort.enabled = false;
+    nominal_flight.post_insertion_coast_s = 0;
+    const SimulationResult r = simulate(v, nominal_flight);
+    if (ignition) {
+      for (const Event& e : r.events)
+        if (e.kind == "orbiter_ignition") return e.t_s;
+      return r.end_t_s;
+    }
+    return r.insertion ? r.insertion->t_s : r.end_t_s;
+  };
+  if (launch_key.empty()) return fly();
+  return powered_flight_cache().end_s(ignition ? launch_key + "\n#orbiter_ignition" : launch_key,
+                                      fly);
+}
+
 void check_abort(const LaunchScenario& s, const Vehicle& v, const std::string& launch_key,
                  std::vector<FieldError>& errors) {
   const AbortConfig& a = s.abort;
@@ -419,25 +440,7 @@ void check_abort(const LaunchScenario& s, const Vehicle& v, const std::string& l
         << " ft/s at " << a.intermediate_altitude_ft << " ft)";
     errors.push_back({"/abort/terminal_energy", msg.str()});
   }
-  // The nominal flight's end of powered flight, or (`ignition`) its orbiter ignition.
-  auto fly = [&](bool ignition) {
-    LaunchScenario nominal_flight = s;
-    nominal_flight.abort.enabled = false;
-    nominal_flight.post_insertion_coast_s = 0;
-    const SimulationResult r = simulate(v, nominal_flight);
-    if (ignition) {
-      for (const Event& e : r.events)
-        if (e.kind == "orbiter_ignition") return e.t_s;
-      return r.end_t_s;
-    }
-    return r.insertion ? r.insertion->t_s : r.end_t_s;
-  };
-  auto cached = [&](bool ignition) {
-    auto f = [&] { return fly(ignition); };
-    return launch_key.empty() ? f()
-                              : powered_flight_cache().end_s(
-                                    ignition ? launch_key + "\n#orbiter_ignition" : launch_key, f);
-  };
+  auto cached = [&](bool ignition) { return nominal_time_s(s, v, launch_key, ignition); };
   const double end = cached(false);
   if (!(a.time_s > 0 && a.time_s < end)) {
     std::ostringstream msg;
@@ -456,6 +459,10 @@ void check_abort(const LaunchScenario& s, const Vehicle& v, const std::string& l
 }
 
 }  // namespace
+
+double orbiter_ignition_s(const LoadedScenario& sc) {
+  return nominal_time_s(sc.scenario, sc.vehicle, launch_key(sc.canonical), true);
+}
 
 LoadedScenario load_scenario(const std::string& path) {
   json doc;

@@ -32,6 +32,10 @@ LoadedScenario scenario_from_json(const nlohmann::json& doc, const std::string& 
 // Reads a file, or standard input for "-".
 LoadedScenario load_scenario(const std::string& path);
 
+// The orbiter's ignition time of the scenario's launch flown without its abort (from the
+// powered-flight cache): an orbiter engine can fail only after it.
+double orbiter_ignition_s(const LoadedScenario& scenario);
+
 std::string fnv1a_hex(const std::string& text);
 
 }  // namespace lass::api

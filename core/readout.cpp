@@ -142,7 +142,7 @@ Sample readout_sample(const FlightContext& c, const FlightState& s) {
   x.yaw_gimbal_2_rad = s.ap.engine_count > 1 ? s.ap.yaw_gimbal_rad[1] : 0.0;
   x.surface_my_ftlbf = s.ap.surface_moment_ftlbf.y();
   x.trim_saturated = s.ap.trim_saturated[0] || s.ap.trim_saturated[1] || s.ap.trim_saturated[2];
-  if (s.abort_commanded) {
+  if (s.abort_guidance) {  // ABGUID and PBC (an abort to orbit flies GUIDAN)
     x.guidance_mode = s.phase == Phase::kAbortCoast                        ? "post_burnout"
                       : s.abort_cmd.mode == AbortGuidanceMode::kClosedLoop ? "abort_closed_loop"
                                                                            : "abort_open_loop";
