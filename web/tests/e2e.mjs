@@ -132,10 +132,12 @@ async function main() {
   // run in step 5 and of the refused sweep in step 6 are expected (they are what the steps test)
   // and are the only ones let through: expect422 is the endpoint of the one awaited.
   let expect422 = null;
+  let expect409 = false; // the refused ABORT of step 8b
   page.on("console", (m) => {
     if (m.type() !== "error") return;
     const expected = expect422 && /status of 422/.test(m.text()) && expect422.test(m.location().url || "");
     if (expected) expect422 = null;
+    else if (expect409 && /status of 409/.test(m.text()) && /\/abort$/.test(m.location().url || "")) expect409 = false;
     else consoleErrors.push(`${m.text()} (${m.location().url || "?"})`);
   });
   page.on("pageerror", (e) => consoleErrors.push(String(e)));
@@ -442,6 +444,16 @@ async function main() {
       `the commanded abort ends in ${liveServed.outcome} (${liveServed.mode_flown} ${liveServed.site_name ?? ""}), shown in the pill; the panel gone`);
     await page.waitForTimeout(500);
     await shot(page, "run-abort");  // docs/img/dashboard-run-abort.png (scripts/make_figures)
+
+    // 8b. ABORT in the coast after insertion: the server's 409 text beside the button.
+    const late = await post("/api/runs", { scenario: "nominal", realtime_factor: 20, label: "e2e late abort" });
+    await page.goto(`${server.url}/runs/${late.body.id}`);
+    await page.waitForSelector("[data-testid=events] li[data-kind=insertion]", { timeout: STEP });
+    expect409 = true;
+    await page.click("#abort-btn");
+    await page.waitForSelector("[data-testid=abort-msg][data-state]", { timeout: STEP });
+    const refused = await page.$eval("[data-testid=abort-msg]", (m) => ({ state: m.dataset.state, text: m.textContent }));
+    check(refused.state === "refused" && /powered flight/.test(refused.text) && (await page.isDisabled("#abort-btn")), `ABORT after insertion refused with the server's text (${refused.text})`);
   }
 
   // 7. Only endpoints of api/openapi.json; no console errors.
