@@ -102,7 +102,9 @@ double abort_margin(const AbortSummary& a, const AbortConfig& c, const OrbiterLi
   if (a.mode_flown == AbortMode::kOrbit) {
     if (!a.orbit) return -1.0;
     const double target = c.orbit_perigee_altitude_ft;
-    return std::min(m, (a.orbit->perigee_alt_ft - target + kOrbitPerigeeToleranceFt) / target);
+    const double perigee = (a.orbit->perigee_alt_ft - target + kOrbitPerigeeToleranceFt) / target;
+    // In orbit the perigee is the target's by construction: the margin is the propellant left.
+    return std::min(m, perigee >= 0 ? a.orbit_propellant_fraction : perigee);
   }
   if (!a.terminal_reached) return -1.0;
   below(a.terminal_weight_lb, limits.max_landing_weight_lb);

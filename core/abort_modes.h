@@ -61,8 +61,9 @@ inline constexpr double kAheadConeDeg = 60.0;
 // A dimensionless margin of a judged abort: the smallest of the criteria's fractional margins
 // (range 1 - r / r_max, the altitude window's distance to its nearer edge over half its width,
 // each orbiter limit's 1 - peak / limit, the landing weight's, the normal load's; for an abort to
-// orbit the perigee's (h_p - h_target) / h_target). > 0: inside every criterion; < 0: the
-// shortfall of the worst; -1 for an abort that never reached a terminal state or an orbit.
+// orbit short of its perigee (h_p - h_target) / h_target, in orbit the propellant left over the
+// orbiter's load). > 0: inside every criterion; < 0: the shortfall of the worst; -1 for an abort
+// that never reached a terminal state or an orbit.
 double abort_margin(const AbortSummary& a, const AbortConfig& c, const OrbiterLimits& limits);
 
 // The preference of a mode (higher first): orbit, downrange, launch site — the Shuttle's order

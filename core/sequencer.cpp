@@ -455,11 +455,15 @@ class Fun {
     if (last_sample_t_ < s_.t) record_sample();
     if (r.abort) {
       AbortSummary& a = *r.abort;
-      if (a.mode_flown == AbortMode::kOrbit && reason != TerminationReason::kGroundImpact)
+      if (a.mode_flown == AbortMode::kOrbit && reason != TerminationReason::kGroundImpact) {
         a.orbit = r.insertion ? r.insertion->orbit
                               : orbit_summary(s_.body.position_ft, s_.body.velocity_fps,
                                               c_.sc.earth.mu_ft3_s2, c_.sc.earth.mean_radius_ft,
                                               c_.pole_unit);
+        const double left_lb =
+            r.insertion ? r.insertion->propellant_remaining_lb : s_.propellant_slug * kG0Fps2;
+        a.orbit_propellant_fraction = left_lb / c_.vehicle->orbiter_propellant_weight_lb;
+      }
       judge_abort(a, c_.sc.abort, c_.vehicle->orbiter_limits, reason);
       a.margin = abort_margin(a, c_.sc.abort, c_.vehicle->orbiter_limits);
     }

@@ -145,6 +145,7 @@ struct AbortSummary {
   std::string site_name;                  // flown to; empty for an abort to orbit
   std::optional<AbortDecision> decision;  // mode auto: the candidates weighed
   std::optional<OrbitSummary> orbit;      // abort to orbit: the orbit at the end of the burn
+  double orbit_propellant_fraction = 0;   // ... and the orbiter's propellant left, of its load
   double margin = 0;                      // abort_margin of this outcome
   std::optional<double> cutoff_t_s;
   CutoffReason cutoff_reason = CutoffReason::kNone;

@@ -29,6 +29,23 @@ AZIMUTHS_DEG = [36.5, 37.0, 37.5, 37.75, 37.8, 38.0, 38.5, 40.7]
 DUE_AZIMUTH_DEG = 40.7
 
 
+# The determinator's coverage studies of docs/aborts.md: (key, label, scenario changes, failure,
+# from, to). Booster shutdown over the booster phase (10 s to the booster's cut-off), an orbiter
+# engine out from ignition + 5 s to the insertion; the same sites and rules on two other launches.
+COVERAGE_STEP_S = 5
+COVERAGE = [
+    ("booster", "booster shutdown, nominal launch (55\u00b0)", {}, "booster_shutdown", 10, 210),
+    ("engine-out", "orbiter engine out, nominal launch (55\u00b0)", {}, "orbiter_engine_out",
+     225, 420),
+    ("i40", "booster shutdown, 40\u00b0 (due azimuth)",
+     {"orbit": {"inclination_deg": 40.0}, "launch": {"azimuth_deg": None}}, "booster_shutdown",
+     10, 210),
+    ("east", "booster shutdown, due east (28.5\u00b0)",
+     {"orbit": {"inclination_deg": 28.5}, "launch": {"azimuth_deg": 90.0, "beta_deg": 0.0}},
+     "booster_shutdown", 10, 210),
+]
+
+
 class Lass:
     """Runs the lass executable, caching each distinct command's output for one invocation."""
 
@@ -72,6 +89,26 @@ class Lass:
 
     def vehicle(self):
         return self._json(["vehicle"])
+
+    def coverage(self, key):
+        """The mode-auto sweep of one COVERAGE study."""
+        _, _, changes, failure, t0, t1 = next(c for c in COVERAGE if c[0] == key)
+        doc = json.loads(json.dumps(self.scenario("abort-auto")))
+        for section, fields in changes.items():
+            doc[section].update(fields)
+        doc["abort"]["failure"] = failure
+        doc["abort"]["time_s"] = float(t0)  # valid for the failure (engine out: after ignition)
+        path = os.path.join(self.tmp, "coverage-" + key + ".json")
+        with open(path, "w") as f:
+            json.dump(doc, f)
+        return self._json(["sweep", path, "--from", str(t0), "--to", str(t1), "--step",
+                           str(COVERAGE_STEP_S)])
+
+    def coverage_path(self, key):
+        path = os.path.join(self.tmp, "coverage-sweep-" + key + ".json")
+        with open(path, "w") as f:
+            json.dump(self.coverage(key), f)
+        return path
 
 
 # ---- number formats (the docs' own: thousands separators, a true minus sign)
@@ -183,6 +220,32 @@ def abort_coverage(lass):
         rows.append([label, str(s["summary"]["cases"]), cell["success"], cell["miss"],
                      cell["loss"], intervals or "none"])
     return table(["scenario", "cases", "success", "miss", "loss", "`success_intervals` (s)"], rows)
+
+
+MODE_NAMES = {"launch_site": "return", "downrange": "downrange", "orbit": "abort to orbit"}
+
+
+def abort_mode_coverage(lass):
+    """Per study: intact fraction, what covers which abort times, the boundaries and the gaps."""
+    rows = []
+    for key, label, _, _, t0, t1 in COVERAGE:
+        s = lass.coverage(key)
+        m = s["summary"]
+        by_mode = {}
+        for r in s["rows"]:
+            if r["outcome"] == "success":
+                by_mode.setdefault(MODE_NAMES[r["mode_flown"]], []).append(r["abort_time_s"])
+        covered = "; ".join(f"{k} {times(v, COVERAGE_STEP_S)}" for k, v in by_mode.items())
+        bounds = ", ".join(f"{b['name']} {b['t_s']:g} s" for b in m["boundaries"]) or "\u2014"
+        def when(g):
+            a, b = g["from_s"], g["to_s"]
+            return f"{a:g} s" if a == b else f"{a:g}\u2013{b:g} s"
+        gaps = "; ".join(f"{when(g)} `{g['reason']}` (margin {signed(g['margin'], 3)})"
+                         for g in m["gaps"]) or "none"
+        rows.append([label, f"{t0:g}\u2013{t1:g} s", f"{m['success']} of {m['cases']} "
+                     f"({100 * m['intact_fraction']:.0f} %)", covered or "\u2014", bounds, gaps])
+    return table(["study", "abort times", "intact", "flown and succeeding", "boundaries",
+                  "gaps (reason, best margin)"], rows)
 
 
 def abort_stretches(lass, name):
@@ -371,6 +434,7 @@ BLOCKS = {
         "abort-coverage": abort_coverage,
         "abort-stretches-launch-site": lambda l: abort_stretches(l, "abort-launch-site"),
         "abort-stretches-downrange": lambda l: abort_stretches(l, "abort-downrange"),
+        "abort-mode-coverage": abort_mode_coverage,
     },
     "docs/verification.md": {"nesc-unreferenced": nesc_unreferenced},
     "docs/nominal-launch.md": {

@@ -301,10 +301,11 @@ def test_every_figure_is_made_by_make_figures():
     loader = SourceFileLoader("make_figures", os.path.join(ROOT, "scripts", "make_figures"))
     mf = importlib.util.module_from_spec(importlib.util.spec_from_loader("make_figures", loader))
     loader.exec_module(mf)
-    made = {"abort-coverage.png", "nominal-launch.png"} | {
+    made = {"abort-coverage.png", "abort-modes.png", "nominal-launch.png"} | {
         f"dashboard-{n}.png" for n in mf.SCREENSHOTS}
     src = read(os.path.join(ROOT, "scripts", "make_figures"))
-    assert all(n.split(".")[0] in src for n in ("abort-coverage.png", "nominal-launch.png"))
+    assert all(n.split(".")[0] in src
+               for n in ("abort-coverage.png", "abort-modes.png", "nominal-launch.png"))
     present = {os.path.basename(p) for p in glob.glob(os.path.join(ROOT, "docs", "img", "*"))}
     assert present <= made, f"figures no script makes: {sorted(present - made)}"
 
