@@ -75,17 +75,20 @@ void validate_sweep_range(double from_s, double to_s, double step_s) {
   if (!errors.empty()) throw ValidationError("sweep", errors);
 }
 
+void validate_sweep(const LoadedScenario& base, double from_s, double to_s, double step_s) {
+  validate_sweep_range(from_s, to_s, step_s);
+  if (base.scenario.abort.failure != AbortFailure::kOrbiterEngineOut) return;
+  const double ignition = orbiter_ignition_s(base);
+  if (!(from_s > ignition))
+    throw ValidationError("sweep", {{"--from", std::to_string(from_s) +
+                                                   ": an orbiter engine can fail only after the "
+                                                   "orbiter's ignition at " +
+                                                   std::to_string(ignition) + " s"}});
+}
+
 SweepResult run_sweep(const LoadedScenario& base, double from_s, double to_s, double step_s,
                       unsigned jobs, const SweepControl& control) {
-  validate_sweep_range(from_s, to_s, step_s);
-  if (base.scenario.abort.failure == AbortFailure::kOrbiterEngineOut) {
-    const double ignition = orbiter_ignition_s(base);
-    if (!(from_s > ignition))
-      throw ValidationError("sweep", {{"--from", std::to_string(from_s) +
-                                                     ": an orbiter engine can fail only after "
-                                                     "the orbiter's ignition at " +
-                                                     std::to_string(ignition) + " s"}});
-  }
+  validate_sweep(base, from_s, to_s, step_s);
   const std::vector<double> times = sweep_times(from_s, to_s, step_s);
   SweepResult out;
   out.rows.resize(times.size());

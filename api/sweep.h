@@ -81,6 +81,10 @@ SweepRow sweep_row(double abort_time_s, const SimulationResult& r);
 // cases); throws ValidationError naming --from, --to or --step.
 void validate_sweep_range(double from_s, double to_s, double step_s);
 
+// The range rules and those of the scenario's abort: an orbiter engine out (failure) only after
+// the orbiter's ignition (--from). Throws ValidationError naming --from, --to or --step.
+void validate_sweep(const LoadedScenario& base, double from_s, double to_s, double step_s);
+
 // Runs every case on `jobs` threads (0: all hardware threads). Throws ValidationError for a bad
 // range (field names --from, --to, --step) before running anything. The cases are started in
 // abort-time order, so a stopped sweep's rows are the first rows of the range, each identical to

@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "core/gimbal.h"
+#include "core/propulsion.h"
 
 namespace lass {
 namespace {
@@ -138,6 +139,24 @@ AutopilotOutput ConventionalAutopilot::step(const Configuration& config, const A
   // - a2R theta-dot_ER (one sign flipped); the consistent differential form is
   // delta_P1 = pitch + roll, delta_P2 = pitch - roll (engine 1 at +y), extended to 12 engines by
   // the side of the X-Z plane each engine is on (roll_sign); delta_Y(i) = yaw for all.
+  if (const int lone = lone_running_engine(in.thrust_per_engine_lbf); lone >= 0) {
+    // A lone engine (the other out): its gimbals fly pitch and yaw (the bias through the CG
+    // includes its offset); roll goes to the RCS as the moment the differential would have made
+    // on two engines, -2 T |y| sin(delta_R), less the roll the lone engine's gimbals couple in.
+    const std::size_t u = static_cast<std::size_t>(lone);
+    const Eigen::Vector3d at = config.engines.positions_ft[u];
+    const double t = in.thrust_per_engine_lbf[u];
+    out.pitch_gimbal_rad[u] = std::clamp(pitch, -stop, stop);
+    out.yaw_gimbal_rad[u] = std::clamp(yaw, -stop, stop);
+    out.pitch_gimbal_saturated = std::abs(pitch) > stop;
+    out.yaw_gimbal_saturated = std::abs(yaw) > stop;
+    const Eigen::Vector3d f =
+        gimbaled_thrust_body(t, out.pitch_gimbal_rad[u], out.yaw_gimbal_rad[u]);
+    const double coupled = thrust_moment_about_cg(at, in.mass.cg_ft, f).x();
+    out.rcs_torque_ftlbf =
+        Eigen::Vector3d(-2.0 * t * std::abs(at.y()) * std::sin(roll) - coupled, 0.0, 0.0);
+    return out;
+  }
   for (int i = 0; i < out.engine_count; ++i) {
     const std::size_t u = static_cast<std::size_t>(i);
     const double dp = pitch + roll_sign(config.engines.positions_ft[u]) * roll;

@@ -16,14 +16,6 @@ int sgn(double x) {
   return x >= 0 ? 1 : -1;
 }
 
-// The one engine of a cluster still giving thrust (an engine out of two), or -1.
-int lone_engine(std::span<const double> thrust_lbf) {
-  int running = 0, index = -1;
-  for (std::size_t i = 0; i < thrust_lbf.size(); ++i)
-    if (thrust_lbf[i] > 0) ++running, index = static_cast<int>(i);
-  return thrust_lbf.size() >= 2 && running == 1 ? index : -1;
-}
-
 }  // namespace
 
 // A lone engine off the X-Z plane (an engine out of the orbiter's two) has two gimbal angles for
@@ -246,7 +238,7 @@ AutopilotOutput IdealAutopilot::step(const Configuration& config, const Autopilo
     return out;
   }
   const Eigen::Vector3d moment = out.commanded_moment_ftlbf + untrimmed;
-  if (const int lone = lone_engine(in.thrust_per_engine_lbf); lone >= 0) {
+  if (const int lone = lone_running_engine(in.thrust_per_engine_lbf); lone >= 0) {
     one_engine_left(config.engines, lone, in.thrust_per_engine_lbf[static_cast<std::size_t>(lone)],
                     in.mass.cg_ft, moment, out);
     return out;

@@ -250,4 +250,11 @@ ThrustThroughCg thrust_through_cg(const EngineSet& engines, std::span<const doub
   return out;
 }
 
+int lone_running_engine(std::span<const double> thrust_lbf) {
+  int running = 0, index = -1;
+  for (std::size_t i = 0; i < thrust_lbf.size(); ++i)
+    if (thrust_lbf[i] > 0) ++running, index = static_cast<int>(i);
+  return thrust_lbf.size() >= 2 && running == 1 ? index : -1;
+}
+
 }  // namespace lass

@@ -78,6 +78,11 @@ struct GimbalSolution {
   GimbalAngles common() const { return {pitch_common_rad, yaw_common_rad, roll_differential_rad}; }
 };
 
+// The one engine of a cluster of two or more still giving thrust (the others out), or -1. A lone
+// engine off the X-Z plane has two gimbal angles for three moments: the autopilots then make
+// roll with the RCS (autopilot_ideal.cpp, autopilot_conventional.cpp).
+int lone_running_engine(std::span<const double> thrust_lbf);
+
 // Gimbal angles for the body moment `moment_ftlbf` (M_X, M_Y, M_Z about the CG). thrust_lbf
 // holds each engine's thrust T_i (engines.count() entries; a missing entry counts as 0). Angles
 // are limited to +-engines.gimbal_limit_rad (no limit when that is <= 0). Total thrust <= 0

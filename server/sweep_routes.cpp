@@ -31,7 +31,7 @@ Response Routes::post_sweep(const Call& c) {
   body.finish();
   if (errors.empty()) {
     try {  // the range rules of `lass sweep`, before anything is stored
-      api::validate_sweep_range(from_s, to_s, step_s);
+      api::validate_sweep(*loaded, from_s, to_s, step_s);
     } catch (const api::ValidationError& e) {
       static const std::map<std::string, std::string> names = {
           {"--from", "/from_s"}, {"--to", "/to_s"}, {"--step", "/step_s"}};

@@ -133,7 +133,9 @@ INVALID = [
     ({"abort": {"time_s": 0}}, "/abort/time_s"),
     ({"abort": {"intermediate_altitude_ft": 50000}}, "/abort/intermediate_altitude_ft"),
     ({"abort": {"landing_site": {"lat_deg": -91}}}, "/abort/landing_site/lat_deg"),
-    ({"abort": {"mode": "orbit"}}, "/abort/mode"),
+    ({"abort": {"mode": "sideways"}}, "/abort/mode"),
+    ({"abort": {"failure": "two_engines_out"}}, "/abort/failure"),
+    ({"abort": {"sites": [{"name": "x", "lat_deg": 91, "lon_deg": 0}]}}, "/abort/sites/0/lat_deg"),
     ({"sequence": {"max_time_s": 86401}}, "/sequence/max_time_s"),
     ({"guidance": {"pitch_profile": {"time_s": [0], "pitch_deg": [0]}}},
      "/guidance/pitch_profile/time_s"),
@@ -151,6 +153,8 @@ VALID = [
     {"launch": {"pad_lat_deg": 28, "pad_height_ft": 30000}},
     {"guidance": {"pitch_profile": {"time_s": [0, 100], "pitch_deg": [0, -45]}}},
     {"abort": {"roll_deg": 180, "mode": "downrange"}},
+    {"abort": {"mode": "auto", "failure": "booster_shutdown",
+               "sites": [{"name": "KSC", "lat_deg": 28.6, "lon_deg": -80.7}]}},
 ]
 
 
