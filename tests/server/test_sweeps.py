@@ -33,6 +33,48 @@ def test_sweep_runs_in_the_background_and_matches_the_cli(server, tmp_path):
     assert doc["summary"] == cli["summary"]
 
 
+def test_an_auto_sweep_matches_the_cli_and_the_single_runs(server, tmp_path):
+    """The determinator's coverage study over HTTP: the rows of `lass sweep`, each equal to the
+    single run of its abort time (mode flown, site, settings, outcome), with the summary's
+    intact fraction, boundaries and gaps."""
+    scenario = server.get("/api/scenarios/abort-auto").json()
+    created = check(server.post("/api/sweeps", {"scenario": "abort-auto", "from_s": 20,
+                                                "to_s": 40, "step_s": 10}),
+                    "/api/sweeps", "POST", 201)
+    doc = wait_sweep(server, created["id"], lambda d: d["status"] in ("completed", "failed"))
+    assert doc["status"] == "completed", doc
+    path = tmp_path / "auto.json"
+    path.write_text(json.dumps(scenario))
+    cli = json.loads(subprocess.run([LASS, "sweep", str(path), "--from", "20", "--to", "40",
+                                     "--step", "10", "--jobs", "1"],
+                                    capture_output=True, text=True, check=True, timeout=120).stdout)
+    assert doc["rows"] == cli["rows"]
+    assert doc["summary"] == cli["summary"]
+    summary = doc["summary"]
+    assert summary["intact_fraction"] == summary["success"] / summary["cases"]
+    assert [g["from_s"] for g in summary["gaps"]] == [20.0]  # 20 s is lost, 30 and 40 s intact
+    assert summary["gaps"][0]["reason"] == doc["rows"][0]["cause"] != ""
+    assert {"name": "first_downrange", "t_s": 30.0} in summary["boundaries"]
+    for row in doc["rows"]:
+        one = dict(scenario, abort=dict(scenario["abort"], time_s=row["abort_time_s"]))
+        path.write_text(json.dumps(one))
+        run = json.loads(subprocess.run([LASS, "run", str(path)], capture_output=True, text=True,
+                                        check=True, timeout=120).stdout)["abort"]
+        assert (run["mode_flown"], run["site_name"], run["settings"], run["outcome"],
+                run["margin"]) == (row["mode_flown"], row["site_name"], row["settings"],
+                                   row["outcome"], row["margin"])
+        assert len(run["candidates"]) <= 32
+
+
+def test_an_engine_out_sweep_before_ignition_is_refused(server):
+    body = {"scenario": {"abort": {"enabled": True, "mode": "auto", "time_s": 300,
+                                   "failure": "orbiter_engine_out"}},
+            "from_s": 200, "to_s": 250, "step_s": 5}
+    r = check(server.post("/api/sweeps", body), "/api/sweeps", "POST", 422)
+    assert [e["path"] for e in r["errors"]] == ["/from_s"]
+    assert "after the orbiter's ignition" in r["errors"][0]["message"]
+
+
 def test_bad_sweeps_name_the_field_and_store_nothing(server):
     r = server.post("/api/sweeps", {"from_s": -1, "to_s": 10, "colour": 1,
                                     "scenario": {"abort": {"landing_site": {"lat_deg": 95}}}})
