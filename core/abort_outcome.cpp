@@ -15,32 +15,29 @@ std::string fmt1(double v) {
 
 namespace {
 
+// How a run that never reached a terminal state ended, for a reader and as a cause.
+struct LossName {
+  TerminationReason reason;
+  const char* text;
+  const char* cause;
+};
+constexpr LossName kLossNames[] = {
+    {TerminationReason::kGroundImpact, "ground impact before the terminal state", "ground_impact"},
+    {TerminationReason::kLossOfControl, "loss of control", "loss_of_control"},
+    {TerminationReason::kTimeLimit, "no terminal state within the time limit", "time_limit"},
+    {TerminationReason::kNonFiniteState, "the state diverged (non-finite)", "diverged"},
+};
+
 std::string loss_reason(TerminationReason r) {
-  switch (r) {
-    case TerminationReason::kGroundImpact:
-      return "ground impact before the terminal state";
-    case TerminationReason::kLossOfControl:
-      return "loss of control";
-    case TerminationReason::kTimeLimit:
-      return "no terminal state within the time limit";
-    case TerminationReason::kNonFiniteState:
-      return "the state diverged (non-finite)";
-    default:
-      return to_string(r);
-  }
+  for (const LossName& n : kLossNames)
+    if (n.reason == r) return n.text;
+  return to_string(r);
 }
 
 const char* loss_cause(TerminationReason r) {
-  switch (r) {
-    case TerminationReason::kGroundImpact:
-      return "ground_impact";
-    case TerminationReason::kLossOfControl:
-      return "loss_of_control";
-    case TerminationReason::kTimeLimit:
-      return "time_limit";
-    default:
-      return "diverged";
-  }
+  for (const LossName& n : kLossNames)
+    if (n.reason == r) return n.cause;
+  return "diverged";
 }
 
 struct LimitName {

@@ -144,11 +144,17 @@ TEST(AbortModes, SitesAheadAndBehindFollowTheHeading) {
   EXPECT_NEAR(g.bearing_rad, kPi / 2, 1e-12);
 }
 
-TEST(AbortModes, AbortToOrbitIsJudgedFromTheStateVector) {
+// An abort to orbit after an orbiter engine out at 300 s.
+json engine_out_to_orbit() {
   json doc = builtin_scenario("abort-auto");
   doc["abort"]["mode"] = "orbit";
   doc["abort"]["failure"] = "orbiter_engine_out";
   doc["abort"]["time_s"] = 300.0;
+  return doc;
+}
+
+TEST(AbortModes, AbortToOrbitIsJudgedFromTheStateVector) {
+  json doc = engine_out_to_orbit();
   const LoadedScenario sc = scenario_from_json(doc, "ato");
   const SimulationResult r = simulate(sc.vehicle, sc.scenario);
   ASSERT_TRUE(r.abort && r.abort->orbit && r.insertion);
@@ -172,10 +178,7 @@ TEST(AbortModes, AbortToOrbitIsJudgedFromTheStateVector) {
 }
 
 TEST(AbortModes, AnOrbiterEngineOutHalvesTheThrustAndIsFlownOnOneEngine) {
-  json doc = builtin_scenario("abort-auto");
-  doc["abort"]["mode"] = "orbit";
-  doc["abort"]["failure"] = "orbiter_engine_out";
-  doc["abort"]["time_s"] = 300.0;
+  json doc = engine_out_to_orbit();
   const LoadedScenario sc = scenario_from_json(doc, "eo");
   const SimulationResult r = simulate(sc.vehicle, sc.scenario);
   const LoadedScenario nominal = scenario_from_json(builtin_scenario("nominal"), "n");
