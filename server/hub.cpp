@@ -29,6 +29,14 @@ FramePtr make_event_frame(json data) {
   return f;
 }
 
+FramePtr make_abort_modes_frame(json frame) {
+  auto f = std::make_shared<Frame>();
+  f->kind = Frame::Kind::kAbortModes;
+  f->text = frame.dump();
+  f->data = std::make_shared<const json>(std::move(frame));
+  return f;
+}
+
 FramePtr make_end_frame(const std::string& status) {
   auto f = std::make_shared<Frame>();
   f->kind = Frame::Kind::kEnd;

@@ -23,15 +23,18 @@
 namespace lass::server {
 
 struct Frame {
-  enum class Kind { kSample, kEvent, kEnd } kind = Kind::kSample;
+  enum class Kind { kSample, kEvent, kAbortModes, kEnd } kind = Kind::kSample;
   std::int64_t seq = 0;                        // samples: 0, 1, 2, ...
-  std::shared_ptr<const nlohmann::json> data;  // sample or event object (null for end)
+  std::shared_ptr<const nlohmann::json> data;  // sample, event or abort_modes object (null for end)
   std::string text;                            // the whole frame as sent
 };
 using FramePtr = std::shared_ptr<const Frame>;
 
 FramePtr make_sample_frame(std::int64_t seq, nlohmann::json data);
 FramePtr make_event_frame(nlohmann::json data);
+// A live abort-modes frame (server/abort_region.h): the object is the frame, {type: abort_modes,
+// ...}.
+FramePtr make_abort_modes_frame(nlohmann::json frame);
 FramePtr make_end_frame(const std::string& status);
 
 class Listener {

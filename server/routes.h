@@ -78,6 +78,7 @@ class Routes {
   Response delete_run(const Call& c);
   Response get_events(const Call& c);
   Response cancel_run(const Call& c);
+  Response abort_run(const Call& c);  // abort_routes.cpp
   Response telemetry_without_upgrade(const Call& c);
   Response run_document_response(const storage::RunRecord& r);
   storage::RunRecord existing_run(const std::string& id_segment);

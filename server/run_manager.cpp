@@ -2,10 +2,13 @@
 
 #include <chrono>
 #include <exception>
+#include <limits>
 #include <stdexcept>
 
 #include "api/result_json.h"
 #include "core/sequencer.h"
+#include "core/sequencing_tolerances.h"
+#include "server/abort_region.h"
 
 namespace lass::server {
 
@@ -36,9 +39,10 @@ std::optional<std::int64_t> RunManager::submit(RunRequest req) {
       store_.create_run(req.label, req.scenario.canonical.dump(), req.scenario.hash,
                         api::code_version(), req.idempotency_key, req.body_hash);
   hub_.create(id);
-  auto flag = std::make_shared<std::atomic<bool>>(false);
-  active_[id] = flag;
-  queue_.push_back({id, std::move(req), flag});
+  auto control = std::make_shared<RunControl>();
+  control->abort_block = req.scenario.scenario.abort;
+  active_[id] = control;
+  queue_.push_back({id, std::move(req), control});
   cv_.notify_one();
   return id;
 }
@@ -47,7 +51,7 @@ RunManager::Cancel RunManager::cancel(std::int64_t id) {
   std::unique_lock lock(mutex_);
   auto it = active_.find(id);
   if (it == active_.end()) return Cancel::kNotActive;
-  it->second->store(true);
+  it->second->cancel.store(true);
   for (auto q = queue_.begin(); q != queue_.end(); ++q) {
     if (q->id != id) continue;  // still queued: finish it here
     queue_.erase(q);
@@ -64,6 +68,44 @@ bool RunManager::active(std::int64_t id) const {
   return active_.count(id) > 0;
 }
 
+std::optional<AbortConfig> RunManager::abort_block(std::int64_t id) const {
+  std::lock_guard lock(mutex_);
+  const auto it = active_.find(id);
+  if (it == active_.end()) return std::nullopt;
+  return it->second->abort_block;
+}
+
+RunManager::AbortReply RunManager::command_abort(std::int64_t id, const AbortConfig& abort,
+                                                 std::chrono::milliseconds wait) {
+  std::shared_ptr<RunControl> c;
+  {
+    std::lock_guard lock(mutex_);
+    const auto it = active_.find(id);
+    if (it == active_.end()) return {Abort::kNotActive, "", 0};
+    c = it->second;
+  }
+  std::future<RunControl::Answer> answer;
+  {
+    std::lock_guard lock(c->mutex);
+    if (c->closed) return {Abort::kRefused, "the run has ended", 0};
+    if (!c->running) return {Abort::kNotRunning, "", 0};
+    if (c->pending)
+      return {Abort::kRefused, "an abort command is already waiting for the worker", 0};
+    c->pending.emplace(RunControl::Command{abort, {}});
+    answer = c->pending->answer.get_future();
+  }
+  if (answer.wait_for(wait) != std::future_status::ready) {
+    std::lock_guard lock(c->mutex);  // still pending: withdrawn, so nothing was commanded
+    if (c->pending) {
+      c->pending.reset();
+      return {Abort::kNoAnswer, "", 0};
+    }  // taken meanwhile: the worker answered under this lock
+  }
+  const RunControl::Answer a = answer.get();
+  if (!a.refusal.empty()) return {Abort::kRefused, a.refusal, 0};
+  return {Abort::kAccepted, "", a.t_s};
+}
+
 int RunManager::queued() const {
   std::lock_guard lock(mutex_);
   return static_cast<int>(queue_.size());
@@ -75,7 +117,7 @@ void RunManager::stop() {
     std::lock_guard lock(mutex_);
     if (stopping_.exchange(true) && threads_.empty()) return;
     dropped.swap(queue_);
-    for (auto& [id, flag] : active_) flag->store(true);
+    for (auto& [id, control] : active_) control->cancel.store(true);
   }
   cv_.notify_all();
   for (auto& j : dropped)
@@ -111,6 +153,7 @@ void RunManager::worker_loop() {
     } catch (...) {  // whatever escapes a run ends that run, never the worker (nor the server)
       finish(job.id, "failed", "", "internal error in the worker");
     }
+    close_commands(*job.control);
     --running_;
     {
       std::lock_guard lock(mutex_);
@@ -119,6 +162,26 @@ void RunManager::worker_loop() {
     }
     cv_.notify_all();  // a run of this client may now be taken by any idle worker
   }
+}
+
+namespace {
+
+// A command waiting for the worker, answered from the run's present state.
+void take_command(RunControl& c, Simulation& sim) {
+  std::lock_guard lock(c.mutex);
+  if (!c.pending) return;
+  c.pending->answer.set_value({sim.command_abort_now(c.pending->abort), sim.time_s()});
+  c.pending.reset();
+}
+
+}  // namespace
+
+void RunManager::close_commands(RunControl& c) {
+  std::lock_guard lock(c.mutex);
+  c.closed = true;
+  if (!c.pending) return;
+  c.pending->answer.set_value({"the run has ended", 0});
+  c.pending.reset();
 }
 
 void RunManager::finish(std::int64_t id, const std::string& status, const std::string& result_json,
@@ -134,6 +197,7 @@ void RunManager::execute(Job& job) {
   auto channel = hub_.create(id);
   store_.mark_running(id);
   const auto& sc = job.req.scenario;
+  RunControl& control = *job.control;
   try {
     Simulation sim(sc.vehicle, sc.scenario);
     sim.keep_samples = false;  // the store and the hub have them: memory stays flat
@@ -146,20 +210,34 @@ void RunManager::execute(Job& job) {
       store_.add_sample(id, sample_seq, s);  // packed, not the JSON text
       ++sample_seq;
     };
-    sim.on_event = [&](const Event& e) {
+    // The flight's events and the service's (the determinator's region changes) alike.
+    auto record_event = [&](const Event& e) {
       json data = {{"t_s", e.t_s}, {"kind", e.kind}, {"detail", e.detail}};
       store_.add_event(id, event_seq++, e.t_s, data.dump());
       channel->append(make_event_frame(std::move(data)));
+    };
+    bool orbiter_burning = false;  // the failure the live determinator assumes changes then
+    sim.on_event = [&](const Event& e) {
+      if (e.kind == "orbiter_ignition") orbiter_burning = true;
+      record_event(e);
     };
     // What the constructor produced before the callbacks existed (liftoff; the t = 0 sample
     // comes with the first major cycle).
     for (const Event& e : sim.result().events) sim.on_event(e);
     const double rf = job.req.realtime_factor;
+    // The live Abort Region Determinator flies in paced runs only: an unpaced run is the same
+    // flight at the same speed as before, and a paced one has the wall time for it.
+    AbortRegion region;
+    double next_evaluation = rf > 0 ? kArdIntervalS : std::numeric_limits<double>::infinity();
+    {
+      std::lock_guard lock(control.mutex);
+      control.running = true;
+    }
     const double max_t = sc.scenario.max_time_s > 0 ? sc.scenario.max_time_s : 1.0;
     const auto start = Clock::now();
     auto last_progress = Clock::time_point{};
     while (!sim.done()) {
-      if (job.cancel->load()) {
+      if (control.cancel.load()) {
         finish(id, stopping_ ? "interrupted" : "cancelled", "",
                stopping_ ? "the server stopped during the run" : "cancelled during the run");
         return;
@@ -168,8 +246,20 @@ void RunManager::execute(Job& job) {
         finish(id, "failed", "", "the run's telemetry could not be stored: " + *lost);
         return;
       }
+      take_command(control, sim);
       sim.step_major();
       const double t = sim.time_s();
+      if (t >= next_evaluation - kScheduleToleranceS && sim.powered_flight() &&
+          !sim.abort_commanded()) {
+        const auto began = Clock::now();
+        const AbortConfig request = evaluation_request(control.abort_block, orbiter_burning);
+        AbortRegion::Update u =
+            region.update(t, request.failure, sim.evaluate_abort_modes(request));
+        channel->append(make_abort_modes_frame(std::move(u.frame)));
+        for (const Event& e : u.events) record_event(e);  // not the flight's: not in the result
+        next_evaluation =
+            next_evaluation_t(t, rf, std::chrono::duration<double>(Clock::now() - began).count());
+      }
       // At most every kProgressEvery of wall time: a full-speed run flies ~480 major cycles in
       // about 2 ms, and one progress UPDATE each was twice as many writes as its samples.
       if (const auto now = Clock::now(); now - last_progress >= kProgressEvery) {
@@ -182,9 +272,11 @@ void RunManager::execute(Job& job) {
         constexpr double kMaxWaitS = 1e8;  // three years; steady_clock reaches 292 years
         const auto due = start + std::chrono::duration_cast<Clock::duration>(
                                      std::chrono::duration<double>(std::min(t / rf, kMaxWaitS)));
-        while (Clock::now() < due && !job.cancel->load())
+        while (Clock::now() < due && !control.cancel.load()) {
           std::this_thread::sleep_until(
               std::min(due, Clock::now() + std::chrono::milliseconds(50)));
+          take_command(control, sim);  // answered within a wake-up, however slow the pace
+        }
       }
     }
     const json result = api::result_to_json(sim.result(), sc, /*with_samples=*/false);

@@ -1,5 +1,6 @@
 // /api/runs: submit (POST), list, one run's document, delete, events, cancel, and the telemetry
-// WebSocket's plain-HTTP answer (426). Samples are in sample_routes.cpp.
+// WebSocket's plain-HTTP answer (426). Samples are in sample_routes.cpp, the interactive abort in
+// abort_routes.cpp.
 #include <set>
 
 #include "api/request_json.h"
@@ -47,6 +48,7 @@ void Routes::add_run_routes() {
   router_.add(http::verb::delete_, "/api/runs/{id}", to(&Routes::delete_run));
   router_.add(http::verb::get, "/api/runs/{id}/events", to(&Routes::get_events));
   router_.add(http::verb::post, "/api/runs/{id}/cancel", to(&Routes::cancel_run));
+  router_.add(http::verb::post, "/api/runs/{id}/abort", to(&Routes::abort_run));
   router_.add(http::verb::get, "/api/runs/{id}/telemetry", to(&Routes::telemetry_without_upgrade));
 }
 

@@ -10,7 +10,10 @@ import websockets
 
 from conftest import validate_frame
 
-FRAME_SCHEMA = {"hello": "HelloFrame", "sample": "SampleFrame", "event": "EventFrame", "end": "EndFrame"}
+FRAME_SCHEMA = {"hello": "HelloFrame", "sample": "SampleFrame", "event": "EventFrame",
+                "abort_modes": "AbortModesFrame", "end": "EndFrame"}
+# The live determinator's events (server/abort_region.h): the service's, not the flight's.
+REGION_EVENTS = {"negative_return", "first_downrange", "press_to_orbit", "last_downrange"}
 
 
 async def collect(url, subscribe=None, read_delay=0.0, sock=None):
@@ -53,7 +56,9 @@ def test_joining_halfway_receives_every_sample_once(server):
     check_stream(frames, len(stored))
     assert [f["data"] for f in frames if f["type"] == "sample"] == stored
     events = [f["data"] for f in frames if f["type"] == "event"]
-    assert events == doc["result"]["events"] and events[0]["kind"] == "liftoff"
+    assert events == server.get(f"/api/runs/{rid}/events").json()["events"]
+    flight = [e for e in events if e["kind"] not in REGION_EVENTS]
+    assert flight == doc["result"]["events"] and events[0]["kind"] == "liftoff"
     assert frames[-1]["status"] == doc["status"] == "completed" and code == 1000
 
 
