@@ -234,7 +234,15 @@ void RunManager::execute(Job& job) {
       control.running = true;
     }
     const double max_t = sc.scenario.max_time_s > 0 ? sc.scenario.max_time_s : 1.0;
-    const auto start = Clock::now();
+    auto start = Clock::now();
+    // Pace: simulated t at wall-clock start + t / rf. t / rf is at most a day / 0.01
+    // (api/limits.h); capped in double seconds before the cast anyway, since a double beyond the
+    // clock's range does not convert (UB).
+    auto on_pace = [&](double t) {
+      constexpr double kMaxWaitS = 1e8;  // three years; steady_clock reaches 292 years
+      return start + std::chrono::duration_cast<Clock::duration>(
+                         std::chrono::duration<double>(std::min(t / rf, kMaxWaitS)));
+    };
     auto last_progress = Clock::time_point{};
     while (!sim.done()) {
       if (control.cancel.load()) {
@@ -257,8 +265,14 @@ void RunManager::execute(Job& job) {
             region.update(t, request.failure, sim.evaluate_abort_modes(request));
         channel->append(make_abort_modes_frame(std::move(u.frame)));
         for (const Event& e : u.events) record_event(e);  // not the flight's: not in the result
+        const auto now = Clock::now();
         next_evaluation =
-            next_evaluation_t(t, rf, std::chrono::duration<double>(Clock::now() - began).count());
+            next_evaluation_t(t, rf, std::chrono::duration<double>(now - began).count());
+        // Behind the pace by more than a major cycle after it (a fast pace): the pace resumes
+        // from here, rather than catching up with a burst of frames.
+        const auto slack = std::chrono::duration_cast<Clock::duration>(
+            std::chrono::duration<double>(sc.scenario.guidance_interval_s / rf));
+        if (now > on_pace(t) + slack) start += now - on_pace(t) - slack;
       }
       // At most every kProgressEvery of wall time: a full-speed run flies ~480 major cycles in
       // about 2 ms, and one progress UPDATE each was twice as many writes as its samples.
@@ -266,12 +280,8 @@ void RunManager::execute(Job& job) {
         store_.set_progress(id, t, std::min(1.0, t / max_t));
         last_progress = now;
       }
-      if (rf > 0) {  // pace: simulated t at wall-clock t / rf; wake often to honour a cancel
-        // t / rf is at most a day / 0.01 (api/limits.h); capped in double seconds before the
-        // cast anyway, since a double beyond the clock's range does not convert (UB).
-        constexpr double kMaxWaitS = 1e8;  // three years; steady_clock reaches 292 years
-        const auto due = start + std::chrono::duration_cast<Clock::duration>(
-                                     std::chrono::duration<double>(std::min(t / rf, kMaxWaitS)));
+      if (rf > 0) {  // wake often to honour a cancel or a command
+        const auto due = on_pace(t);
         while (Clock::now() < due && !control.cancel.load()) {
           std::this_thread::sleep_until(
               std::min(due, Clock::now() + std::chrono::milliseconds(50)));
