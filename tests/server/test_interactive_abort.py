@@ -180,7 +180,7 @@ def test_abort_requests_are_checked_and_refused_with_reasons(server):
 
 def test_the_determinator_leaves_a_paced_flight_as_it_was(server):
     scenario = {"sequence": {"post_insertion_coast_s": 0}}
-    rid = server.post("/api/runs", {"scenario": scenario, "realtime_factor": 200}).json()["id"]
+    rid = server.post("/api/runs", {"scenario": scenario, "realtime_factor": 100}).json()["id"]
     frames = asyncio.run(frames_of(f"{server.ws_url}/api/runs/{rid}/telemetry"))
     doc = server.wait_run(rid)
     ard = [f for f in frames if f["type"] == "abort_modes"]
