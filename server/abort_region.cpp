@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <string>
 
 #include "api/result_strings.h"
 #include "core/abort_modes.h"
+#include "core/sequencing_tolerances.h"
 
 namespace lass::server {
 
@@ -123,6 +125,41 @@ AbortRegion::Update AbortRegion::update(double t_s, AbortFailure failure, const 
   }
   last_ = now;
   return u;
+}
+
+LiveAbortRegion::LiveAbortRegion(const AbortConfig& block, double realtime_factor)
+    : block_(block),
+      realtime_factor_(realtime_factor),
+      next_t_s_(realtime_factor > 0 ? kArdIntervalS : std::numeric_limits<double>::infinity()) {}
+
+LiveAbortRegion::~LiveAbortRegion() {
+  if (running_.valid()) running_.wait();
+}
+
+std::optional<AbortRegion::Update> LiveAbortRegion::poll(const Simulation& sim,
+                                                         bool orbiter_burning) {
+  using Clock = std::chrono::steady_clock;
+  std::optional<AbortRegion::Update> out;
+  if (running_.valid() && running_.wait_for(std::chrono::seconds(0)) == std::future_status::ready) {
+    const AbortDecision d = running_.get();  // rethrows what the evaluation threw
+    const double cost_s = std::chrono::duration<double>(Clock::now() - running_since_).count();
+    next_t_s_ = next_evaluation_t(running_t_s_, realtime_factor_, cost_s);
+    // A late answer (a loaded machine) does not shift the grid: the next point of it ahead.
+    while (next_t_s_ < sim.time_s() - kScheduleToleranceS) next_t_s_ += kArdIntervalS;
+    if (!sim.abort_commanded()) out = region_.update(running_t_s_, running_failure_, d);
+  }
+  const double t = sim.time_s();
+  if (!running_.valid() && t >= next_t_s_ - kScheduleToleranceS && sim.powered_flight() &&
+      !sim.abort_commanded()) {
+    const AbortConfig request = evaluation_request(block_, orbiter_burning);
+    std::shared_ptr<const Simulation> fork = sim.fork(block_);  // the state now, a value
+    running_t_s_ = t;
+    running_failure_ = request.failure;
+    running_since_ = Clock::now();
+    running_ = std::async(std::launch::async,
+                          [fork, request] { return fork->evaluate_abort_modes(request); });
+  }
+  return out;
 }
 
 }  // namespace lass::server

@@ -2,12 +2,10 @@
 
 #include <chrono>
 #include <exception>
-#include <limits>
 #include <stdexcept>
 
 #include "api/result_json.h"
 #include "core/sequencer.h"
-#include "core/sequencing_tolerances.h"
 #include "server/abort_region.h"
 
 namespace lass::server {
@@ -227,22 +225,19 @@ void RunManager::execute(Job& job) {
     const double rf = job.req.realtime_factor;
     // The live Abort Region Determinator flies in paced runs only: an unpaced run is the same
     // flight at the same speed as before, and a paced one has the wall time for it.
-    AbortRegion region;
-    double next_evaluation = rf > 0 ? kArdIntervalS : std::numeric_limits<double>::infinity();
+    LiveAbortRegion abort_region(control.abort_block, rf);
+    auto poll_abort_region = [&] {
+      if (auto u = abort_region.poll(sim, orbiter_burning)) {
+        channel->append(make_abort_modes_frame(std::move(u->frame)));
+        for (const Event& e : u->events) record_event(e);  // not the flight's: not in the result
+      }
+    };
     {
       std::lock_guard lock(control.mutex);
       control.running = true;
     }
     const double max_t = sc.scenario.max_time_s > 0 ? sc.scenario.max_time_s : 1.0;
-    auto start = Clock::now();
-    // Pace: simulated t at wall-clock start + t / rf. t / rf is at most a day / 0.01
-    // (api/limits.h); capped in double seconds before the cast anyway, since a double beyond the
-    // clock's range does not convert (UB).
-    auto on_pace = [&](double t) {
-      constexpr double kMaxWaitS = 1e8;  // three years; steady_clock reaches 292 years
-      return start + std::chrono::duration_cast<Clock::duration>(
-                         std::chrono::duration<double>(std::min(t / rf, kMaxWaitS)));
-    };
+    const auto start = Clock::now();
     auto last_progress = Clock::time_point{};
     while (!sim.done()) {
       if (control.cancel.load()) {
@@ -257,35 +252,24 @@ void RunManager::execute(Job& job) {
       take_command(control, sim);
       sim.step_major();
       const double t = sim.time_s();
-      if (t >= next_evaluation - kScheduleToleranceS && sim.powered_flight() &&
-          !sim.abort_commanded()) {
-        const auto began = Clock::now();
-        const AbortConfig request = evaluation_request(control.abort_block, orbiter_burning);
-        AbortRegion::Update u =
-            region.update(t, request.failure, sim.evaluate_abort_modes(request));
-        channel->append(make_abort_modes_frame(std::move(u.frame)));
-        for (const Event& e : u.events) record_event(e);  // not the flight's: not in the result
-        const auto now = Clock::now();
-        next_evaluation =
-            next_evaluation_t(t, rf, std::chrono::duration<double>(now - began).count());
-        // Behind the pace by more than a major cycle after it (a fast pace): the pace resumes
-        // from here, rather than catching up with a burst of frames.
-        const auto slack = std::chrono::duration_cast<Clock::duration>(
-            std::chrono::duration<double>(sc.scenario.guidance_interval_s / rf));
-        if (now > on_pace(t) + slack) start += now - on_pace(t) - slack;
-      }
+      poll_abort_region();
       // At most every kProgressEvery of wall time: a full-speed run flies ~480 major cycles in
       // about 2 ms, and one progress UPDATE each was twice as many writes as its samples.
       if (const auto now = Clock::now(); now - last_progress >= kProgressEvery) {
         store_.set_progress(id, t, std::min(1.0, t / max_t));
         last_progress = now;
       }
-      if (rf > 0) {  // wake often to honour a cancel or a command
-        const auto due = on_pace(t);
+      if (rf > 0) {  // pace: simulated t at wall-clock t / rf; wake often to honour a cancel
+        // t / rf is at most a day / 0.01 (api/limits.h); capped in double seconds before the
+        // cast anyway, since a double beyond the clock's range does not convert (UB).
+        constexpr double kMaxWaitS = 1e8;  // three years; steady_clock reaches 292 years
+        const auto due = start + std::chrono::duration_cast<Clock::duration>(
+                                     std::chrono::duration<double>(std::min(t / rf, kMaxWaitS)));
         while (Clock::now() < due && !control.cancel.load()) {
           std::this_thread::sleep_until(
               std::min(due, Clock::now() + std::chrono::milliseconds(50)));
           take_command(control, sim);  // answered within a wake-up, however slow the pace
+          poll_abort_region();
         }
       }
     }

@@ -9,8 +9,8 @@
 //
 // A running run takes commands from HTTP handlers between major cycles (the worker alone touches
 // its Simulation): an abort commanded now waits in the run's RunControl until the worker takes it
-// and answers whether the core accepted it. A paced run also flies the live Abort Region
-// Determinator (server/abort_region.h) between its cycles.
+// and answers whether the core accepted it. A paced run also streams the live Abort Region
+// Determinator (server/abort_region.h), polled between its cycles.
 
 #include <algorithm>
 #include <atomic>
