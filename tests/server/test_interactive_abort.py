@@ -58,7 +58,7 @@ async def frames_of(url, on_frame=None):
 def test_a_paced_run_streams_the_core_s_abort_modes_and_takes_an_abort_commanded_now(server):
     rid = server.post("/api/runs", {"realtime_factor": 50, "label": "ard"}).json()["id"]
     url = f"{server.ws_url}/api/runs/{rid}/telemetry"
-    replies, late = [], []
+    replies, late, flying_at = [], [], []
 
     async def first_abort_modes(frame):
         return frame["type"] == "abort_modes"
@@ -68,6 +68,8 @@ def test_a_paced_run_streams_the_core_s_abort_modes_and_takes_an_abort_commanded
         if frame["type"] != "abort_modes" or frame["t_s"] < 60 or replies:
             return False
         post = lambda: server.post(f"/api/runs/{rid}/abort", {"mode": "auto"})
+        progress = lambda: server.get(f"/api/runs/{rid}").json()["progress"]["t_s"]
+        flying_at.append(await asyncio.to_thread(progress))  # the flight time of the POST
         replies.append(await asyncio.to_thread(post))
         replies.append(await asyncio.to_thread(post))
         # A client joining now is handed the frames the channel kept: the earlier abort modes.
@@ -109,7 +111,9 @@ def test_a_paced_run_streams_the_core_s_abort_modes_and_takes_an_abort_commanded
     accepted = check(replies[0], ABORT, "POST", 202)
     assert accepted["accepted"] is True and accepted["run_id"] == rid
     assert accepted["mode"] == "auto" and accepted["failure"] == "booster_shutdown"
-    assert 0 <= accepted["t_s"] - at["t_s"] < 5
+    # The answer comes a few cycles after its t_s at 50x (evaluated on a fork meanwhile).
+    assert 0 <= accepted["t_s"] - at["t_s"] < 20
+    assert 0 <= accepted["t_s"] - flying_at[0] <= 5
     again = check(replies[1], ABORT, "POST", 409)
     assert again["detail"] == "an abort is already commanded"
     assert all(f["t_s"] <= accepted["t_s"] for f in ard)  # none once the abort is commanded
