@@ -133,7 +133,7 @@ INVALID = [
     ({"abort": {"time_s": 0}}, "/abort/time_s"),
     ({"abort": {"intermediate_altitude_ft": 50000}}, "/abort/intermediate_altitude_ft"),
     ({"abort": {"landing_site": {"lat_deg": -91}}}, "/abort/landing_site/lat_deg"),
-    ({"abort": {"mode": "orbit"}}, "/abort/mode"),
+    ({"abort": {"mode": "sideways"}}, "/abort/mode"),
     ({"sequence": {"max_time_s": 86401}}, "/sequence/max_time_s"),
     ({"guidance": {"pitch_profile": {"time_s": [0], "pitch_deg": [0]}}},
      "/guidance/pitch_profile/time_s"),
