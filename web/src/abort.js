@@ -51,7 +51,7 @@ export function abortSummary(box, abort, scenarioAbort) {
   box.replaceChildren(...parts);
 }
 
-const marginText = (m) => (m == null ? "—" : `${m > 0 ? "+" : ""}${fmt(m, 2)}`);
+const marginText = (m) => (m == null ? "—" : `${m > 0 ? "+" : ""}${fmt(m, 3)}`);
 
 // A JSON value with its keys sorted, to compare two settings objects.
 const canon = (v) => JSON.stringify(v, (k, x) => (x && typeof x === "object" && !Array.isArray(x) ? Object.fromEntries(Object.entries(x).sort()) : x));

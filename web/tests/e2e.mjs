@@ -361,8 +361,7 @@ async function main() {
   // listed, the margin curve, the intact fraction; a case opens a run whose candidates table
   // marks the flown mode, and the map marks that mode's site.
   const scenarioNames = (await getJson("/api/scenarios")).scenarios.map((x) => x.name);
-  if (!scenarioNames.includes("abort-auto") && process.env.LASS_E2E_ALLOW_MISSING) console.log("   (abort-auto not on this build: the auto-sweep step skipped, LASS_E2E_ALLOW_MISSING)");
-  else {
+  {
     check(scenarioNames.includes("abort-auto"), "abort-auto among the built-in scenarios");
     await page.click("nav a[data-nav=sweeps]");
     await page.waitForSelector("#sweep-scenario option[value=abort-auto]", { state: "attached" });
@@ -419,8 +418,8 @@ async function main() {
   // abort_modes frames, the ABORT button (mode auto) commands the abort (202), the panel says
   // when and the button is spent; a second abort is refused (409); the run ends in an abort.
   const openapi = await getJson("/api/openapi.json");
-  if (!openapi.paths?.["/api/runs/{id}/abort"] && process.env.LASS_E2E_ALLOW_MISSING) console.log("   (no POST /api/runs/{id}/abort on this build: the live-abort step skipped, LASS_E2E_ALLOW_MISSING)");
-  else {
+  {
+    check(!!openapi.paths?.["/api/runs/{id}/abort"]?.post, "POST /api/runs/{id}/abort in the OpenAPI document");
     const paced = await post("/api/runs", { scenario: "nominal", realtime_factor: 20, label: "e2e live abort" });
     await page.goto(`${server.url}/runs/${paced.body.id}`);
     await page.waitForSelector("[data-testid=abort-panel]");
