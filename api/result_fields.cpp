@@ -88,7 +88,8 @@ std::vector<FieldSpec> launch_result() {
       field(
           "events", T::kObjects,
           "in time order: liftoff, thrust_limit_start, pitch_profile_cutoff, booster_cutoff, "
-          "separation, orbiter_ignition, insertion or orbiter_depletion; with an abort "
+          "separation, orbiter_ignition, insertion or orbiter_depletion; q_alpha_over_limit (the "
+          "structural limit, once); with an abort "
           "abort_commanded, closed_loop_start, abort_cutoff, limit_broken, propellant_dump_start, "
           "propellant_dump_end, terminal_energy_outside_glide, terminal_energy_state; end (its "
           "detail: the termination reason)"),
@@ -114,6 +115,19 @@ std::vector<FieldSpec> launch_result() {
           number("peaks/max_attitude_error_after_eguidance_deg",
                  "settled: from 15 s after each commanded step"),
           number("peaks/max_attitude_error_transient_deg", ""),
+          number("peaks/max_q_alpha_psf_deg",
+                 "q times the total angle of attack while the engines burn"),
+          number("peaks/max_q_alpha_t_s", "time of max_q_alpha_psf_deg"),
+          field("structural_breach", T::kObject,
+                "the first time the flying configuration's structural q-alpha limit "
+                "(max_q_alpha_psf_deg of the vehicle's configuration) was exceeded under thrust "
+                "before any abort: the vehicle is lost there; null if never")
+              .null_ok(),
+          field("structural_breach/limit", T::kString, "max_q_alpha_psf_deg"),
+          number("structural_breach/value", "psf deg"),
+          number("structural_breach/limit_value", "psf deg"),
+          number("structural_breach/t_s", "when"),
+          field("structural_breach/reason", T::kString, "for a reader"),
           field("insertion", T::kObject, "the insertion state; null without insertion").null_ok(),
       });
   orbit_rows(f, "insertion");

@@ -6,6 +6,7 @@
 #include "api/csv_writer.h"
 #include "api/result_strings.h"
 #include "api/telemetry.h"
+#include "core/abort_outcome.h"
 #include "core/constants.h"
 
 namespace lass::api {
@@ -61,44 +62,53 @@ json result_to_json(const SimulationResult& r, const LoadedScenario& scenario, b
   for (const auto& ev : r.events)
     events.push_back({{"t_s", ev.t_s}, {"kind", ev.kind}, {"detail", ev.detail}});
   const LaunchTargets& tg = r.targets;
-  json doc{{"status", to_string(r.status)},
-           {"termination_reason", termination_reason_string(r)},
-           {"end_t_s", r.end_t_s},
-           {"code_version", code_version()},
-           {"scenario_hash", scenario.hash},
-           {"scenario_name", scenario.scenario.name},
-           {"vehicle", scenario.vehicle.name},
-           {"constants",
-            {{"mu_ft3_s2", e.mu_ft3_s2},
-             {"earth_mean_radius_ft", e.mean_radius_ft},
-             {"earth_equatorial_radius_ft", e.equatorial_radius_ft},
-             {"earth_flattening", e.flattening},
-             {"earth_rotation_rad_s", e.rotation_rad_s},
-             {"g0_fps2", kG0Fps2}}},
-           {"launch_azimuth_deg", r.launch_azimuth_rad * kRadToDeg},
-           {"events", events},
-           {"target",
-            {{"r_d_ft", tg.r_d_ft},
-             {"altitude_ft", tg.r_d_ft - e.mean_radius_ft},
-             {"rdot_d_fps", tg.rdot_d_fps},
-             {"zdot_d_fps", tg.zdot_d_fps},
-             {"inertial_velocity_fps", tg.target_velocity_fps},
-             {"flight_path_deg", std::atan2(tg.rdot_d_fps, tg.zdot_d_fps) * kRadToDeg},
-             {"perigee_alt_ft", tg.perigee_radius_ft - e.mean_radius_ft},
-             {"apogee_alt_ft", tg.apogee_radius_ft - e.mean_radius_ft},
-             {"inclination_deg", r.target_inclination_rad * kRadToDeg}}},
-           {"peaks",
-            {{"max_q_psf", r.peaks.max_q_psf},
-             {"max_q_t_s", r.peaks.max_q_t_s},
-             {"max_accel_g", r.peaks.max_accel_g},
-             {"max_accel_mated_g", r.peaks.max_accel_mated_g},
-             {"max_accel_orbiter_g", r.peaks.max_accel_orbiter_g},
-             {"max_alpha_deg", r.peaks.max_alpha_rad * kRadToDeg},
-             {"max_heating_rate_btu_ft2_s", r.peaks.max_heating_btu_ft2_s},
-             {"max_attitude_error_after_eguidance_deg",
-              r.peaks.max_attitude_error_after_eguidance_rad * kRadToDeg},
-             {"max_attitude_error_transient_deg",
-              r.peaks.max_attitude_error_transient_rad * kRadToDeg}}}};
+  json doc{
+      {"status", to_string(r.status)},
+      {"termination_reason", termination_reason_string(r)},
+      {"end_t_s", r.end_t_s},
+      {"code_version", code_version()},
+      {"scenario_hash", scenario.hash},
+      {"scenario_name", scenario.scenario.name},
+      {"vehicle", scenario.vehicle.name},
+      {"constants",
+       {{"mu_ft3_s2", e.mu_ft3_s2},
+        {"earth_mean_radius_ft", e.mean_radius_ft},
+        {"earth_equatorial_radius_ft", e.equatorial_radius_ft},
+        {"earth_flattening", e.flattening},
+        {"earth_rotation_rad_s", e.rotation_rad_s},
+        {"g0_fps2", kG0Fps2}}},
+      {"launch_azimuth_deg", r.launch_azimuth_rad * kRadToDeg},
+      {"events", events},
+      {"target",
+       {{"r_d_ft", tg.r_d_ft},
+        {"altitude_ft", tg.r_d_ft - e.mean_radius_ft},
+        {"rdot_d_fps", tg.rdot_d_fps},
+        {"zdot_d_fps", tg.zdot_d_fps},
+        {"inertial_velocity_fps", tg.target_velocity_fps},
+        {"flight_path_deg", std::atan2(tg.rdot_d_fps, tg.zdot_d_fps) * kRadToDeg},
+        {"perigee_alt_ft", tg.perigee_radius_ft - e.mean_radius_ft},
+        {"apogee_alt_ft", tg.apogee_radius_ft - e.mean_radius_ft},
+        {"inclination_deg", r.target_inclination_rad * kRadToDeg}}},
+      {"peaks",
+       {{"max_q_psf", r.peaks.max_q_psf},
+        {"max_q_t_s", r.peaks.max_q_t_s},
+        {"max_accel_g", r.peaks.max_accel_g},
+        {"max_accel_mated_g", r.peaks.max_accel_mated_g},
+        {"max_accel_orbiter_g", r.peaks.max_accel_orbiter_g},
+        {"max_alpha_deg", r.peaks.max_alpha_rad * kRadToDeg},
+        {"max_heating_rate_btu_ft2_s", r.peaks.max_heating_btu_ft2_s},
+        {"max_attitude_error_after_eguidance_deg",
+         r.peaks.max_attitude_error_after_eguidance_rad * kRadToDeg},
+        {"max_attitude_error_transient_deg", r.peaks.max_attitude_error_transient_rad * kRadToDeg},
+        {"max_q_alpha_psf_deg", r.peaks.max_q_alpha_psf_deg},
+        {"max_q_alpha_t_s", r.peaks.max_q_alpha_t_s}}}};
+  doc["structural_breach"] = nullptr;
+  if (r.structural_breach)
+    doc["structural_breach"] = {{"limit", r.structural_breach->limit},
+                                {"value", r.structural_breach->value},
+                                {"limit_value", r.structural_breach->limit_value},
+                                {"t_s", r.structural_breach->t_s},
+                                {"reason", limit_breach_text(*r.structural_breach)}};
   if (r.insertion) {
     const InsertionSummary& in = *r.insertion;
     json ins = orbit_json(in.orbit);

@@ -157,6 +157,79 @@ std::vector<FieldSpec> launch_fields() {
       field("earth", T::kObject, "the earth model"),
       field("earth/j2", T::kBoolean, "J2 gravity (EGM96 J2) instead of the seed's inverse square")
           .def(false),
+      field("wind", T::kObject,
+            "winds aloft (the seed's limitation 2 removed): a horizontal profile over geometric "
+            "altitude, linear between break points and held beyond them; AERO flies the "
+            "air-relative velocity (alpha, beta, Mach, q include the wind). Empty or all-zero "
+            "speeds: calm, the no-wind flight bit for bit"),
+      field("wind/altitude_ft", T::kNumbers, "break points, strictly increasing")
+          .between(-1000, kMaxAltitudeFt)
+          .def(json::array()),
+      field("wind/speed_fps", T::kNumbers, "wind speed at each break point (one per altitude)")
+          .between(0, 1000)
+          .def(json::array()),
+      field("wind/from_deg", T::kNumbers,
+            "meteorological direction the wind blows FROM, clockwise from north, at each break "
+            "point; interpolated as written (no wrap at 360)")
+          .between(-720, 720)
+          .def(json::array()),
+      field("wind/speed_scale", T::kNumber, "every speed times this (a dispersion's knob)")
+          .between(0, 10)
+          .def(1.0),
+      field("wind/from_offset_deg", T::kNumber, "every direction turned by this")
+          .between(-360, 360)
+          .def(0.0),
+      field("atmosphere", T::kObject, "the atmosphere (ATMOS3, US Standard Atmosphere 1962)"),
+      field("atmosphere/density_scale", T::kNumber,
+            "ATMOS3's density times this (a dispersion's knob; 1: the standard atmosphere)")
+          .between(0.5, 1.5)
+          .def(1.0),
+      field("insertion_tolerance", T::kObject,
+            "a launch succeeds (a Monte Carlo row's success) when its insertion is within these "
+            "of INITIA's target and no structural limit was exceeded"),
+      field("insertion_tolerance/velocity_fps", T::kNumber, "|V| - target").above(0).def(10.0),
+      field("insertion_tolerance/altitude_ft", T::kNumber, "altitude - target")
+          .above(0)
+          .def(2000.0),
+      field("insertion_tolerance/flight_path_deg", T::kNumber, "inertial flight-path angle")
+          .above(0)
+          .def(0.1),
+      field("insertion_tolerance/inclination_deg", T::kNumber, "").above(0).def(0.1),
+      field("vehicle_overrides", T::kObjects,
+            "numbers written into the vehicle document before it is read (what a Monte Carlo "
+            "case scenario carries); each path must name a number there")
+          .def(json::array()),
+      field("vehicle_overrides/path", T::kString,
+            "JSON pointer into the vehicle document, e.g. "
+            "/configurations/mated/engines/thrust_vac_lbf"),
+      field("vehicle_overrides/value", T::kNumber, ""),
+      field("dispersions", T::kObject,
+            "a Monte Carlo study of this scenario (`lass montecarlo`, POST /api/studies; "
+            "docs/montecarlo.md); a single run flies the nominal values"),
+      field("dispersions/seed", T::kInteger, "the study's seed").at_least(0).def(1),
+      field("dispersions/cases", T::kInteger, "number of cases").between(1, 100000).def(100),
+      field("dispersions/parameters", T::kObjects,
+            "the dispersed parameters; every path must exist and hold a number")
+          .def(json::array()),
+      field("dispersions/parameters/path", T::kString,
+            "JSON pointer: /scenario/... into this document (defaults written out), "
+            "/vehicle/... into the vehicle document it flies")
+          .req(),
+      one_of("dispersions/parameters/distribution", {"normal", "uniform", "choice"}, "").req(),
+      field("dispersions/parameters/sigma", T::kNumber, "normal: 1 sigma, absolute")
+          .at_least(0)
+          .opt(),
+      field("dispersions/parameters/sigma_fraction", T::kNumber,
+            "normal: 1 sigma as a fraction of |nominal| (exactly one of sigma, sigma_fraction)")
+          .at_least(0)
+          .opt(),
+      field("dispersions/parameters/truncate_sigma", T::kNumber,
+            "normal: values beyond this many sigma are redrawn; absent: not truncated")
+          .at_least(1)
+          .opt(),
+      field("dispersions/parameters/low", T::kNumber, "uniform: [low, high)").opt(),
+      field("dispersions/parameters/high", T::kNumber, "uniform").opt(),
+      field("dispersions/parameters/values", T::kNumbers, "choice: equally likely values").opt(),
       field("abort", T::kObject, "the abort (5.1, 5.9; docs/aborts.md)"),
       field("abort/enabled", T::kBoolean, "fly an abort").def(false),
       field("abort/time_s", T::kNumber,

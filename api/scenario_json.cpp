@@ -216,6 +216,7 @@ std::string launch_key(const json& canonical) {
   json launch = canonical;
   launch.erase("abort");
   launch.erase("name");
+  launch.erase("dispersions");
   return launch.dump();
 }
 
@@ -251,7 +252,10 @@ json builtin_scenario(const std::string& name) {
                         {{"", "\"" + name + "\": unknown scenario (built-in: " + known + ")"}});
 }
 
-LoadedScenario scenario_from_json(const json& user_doc, const std::string& source) {
+namespace {
+
+LoadedScenario load(const json& user_doc, const json* vehicle_given, const std::string& source,
+                    bool check_flight) {
   std::vector<FieldError> errors;
   if (!user_doc.is_object())
     throw ValidationError(source,
@@ -336,6 +340,41 @@ LoadedScenario scenario_from_json(const json& user_doc, const std::string& sourc
     if (r.boolean_or("j2", false)) s.earth.j2 = 1.08262668e-3;  // EGM96 J2
   });
   section("abort", [&](JsonReader& r) { read_abort(r, s.abort); });
+  section("wind", [&](JsonReader& r) {
+    const std::size_t before = errors.size();
+    const auto h = r.increasing("altitude_ft", 0);
+    const auto v = r.numbers("speed_fps", 0);
+    auto from = r.numbers("from_deg", 0);
+    if (errors.size() == before && (v.size() != h.size() || from.size() != h.size()))
+      r.fail("speed_fps", std::to_string(v.size()) + " speeds and " + std::to_string(from.size()) +
+                              " directions: must match the " + std::to_string(h.size()) +
+                              " altitude_ft break points");
+    if (errors.size() == before) {
+      checked_items(r, "wind/altitude_ft", h);
+      checked_items(r, "wind/speed_fps", v);
+      checked_items(r, "wind/from_deg", from);
+    }
+    for (double& x : from) x *= kDegToRad;
+    s.wind.altitude_ft = h;
+    s.wind.speed_fps = v;
+    s.wind.from_rad = from;
+    s.wind.speed_scale = checked(r, "wind/speed_scale");
+    s.wind.from_offset_rad = checked(r, "wind/from_offset_deg") * kDegToRad;
+  });
+  section("atmosphere",
+          [&](JsonReader& r) { s.density_scale = checked(r, "atmosphere/density_scale"); });
+  InsertionTolerance tolerance;
+  section("insertion_tolerance", [&](JsonReader& r) {
+    tolerance.velocity_fps = checked(r, "insertion_tolerance/velocity_fps");
+    tolerance.altitude_ft = checked(r, "insertion_tolerance/altitude_ft");
+    tolerance.flight_path_deg = checked(r, "insertion_tolerance/flight_path_deg");
+    tolerance.inclination_deg = checked(r, "insertion_tolerance/inclination_deg");
+  });
+  // Read below, against the vehicle document.
+  const json& overrides = root.raw("vehicle_overrides");
+  if (!overrides.is_array())
+    errors.push_back({"/vehicle_overrides", short_value(overrides) + ": must be an array"});
+  const json& dispersions_block = root.raw("dispersions");
   s.sample_interval_s = checked(root, "sample_interval_s");
   // The work budget (api/limits.h): checked before anything is flown, so that validating an
   // abort (which flies the launch) is bounded too.
@@ -384,22 +423,48 @@ LoadedScenario scenario_from_json(const json& user_doc, const std::string& sourc
 
   LoadedScenario out;
   out.scenario = s;
-  try {
-    out.vehicle = vehicle_file.empty() ? load_builtin_vehicle() : load_vehicle(vehicle_file);
-  } catch (const ValidationError& e) {
+  out.tolerance = tolerance;
+  auto vehicle_error = [&](const ValidationError& e) {
     std::vector<FieldError> ve;
     for (const auto& fe : e.errors())
       ve.push_back({"/vehicle_file",
                     e.source() + ": " + (fe.path.empty() ? "/" : fe.path) + ": " + fe.message});
-    throw ValidationError(source, ve);
+    return ValidationError(source, ve);
+  };
+  try {
+    out.vehicle_document = vehicle_given          ? *vehicle_given
+                           : vehicle_file.empty() ? builtin_vehicle_document()
+                                                  : load_vehicle_document(vehicle_file);
+  } catch (const ValidationError& e) {
+    throw vehicle_error(e);
+  }
+  apply_vehicle_overrides(overrides, out.vehicle_document, errors);
+  out.dispersions = read_dispersions(dispersions_block, doc, out.vehicle_document, errors);
+  if (!errors.empty()) throw ValidationError(source, errors);
+  try {
+    out.vehicle = vehicle_from_json(out.vehicle_document,
+                                    vehicle_file.empty() ? builtin_vehicle_path() : vehicle_file);
+  } catch (const ValidationError& e) {
+    throw vehicle_error(e);
   }
   out.canonical = canonical_of(doc);
-  if (s.abort.enabled) {
+  if (s.abort.enabled && check_flight) {
     check_abort(s, out.vehicle, launch_key(out.canonical), errors);
     if (!errors.empty()) throw ValidationError(source, errors);
   }
   out.hash = fnv1a_hex(out.canonical.dump());
   return out;
+}
+
+}  // namespace
+
+LoadedScenario scenario_from_json(const json& user_doc, const std::string& source) {
+  return load(user_doc, nullptr, source, true);
+}
+
+LoadedScenario scenario_from_documents(const json& doc, const json& vehicle_document,
+                                       const std::string& source, bool check_flight) {
+  return load(doc, &vehicle_document, source, check_flight);
 }
 
 namespace {

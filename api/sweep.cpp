@@ -129,7 +129,9 @@ SweepResult run_sweep(const LoadedScenario& base, double from_s, double to_s, do
       }
       if (!sim) sim = std::make_unique<Simulation>(base.vehicle, sc);
       sim->keep_samples = false;
-      out.rows[i] = sweep_row(times[i], sim->run());
+      const SimulationResult result = sim->run();
+      out.rows[i] = sweep_row(times[i], result);
+      if (control.on_result) control.on_result(i, result);
       if (control.on_row) control.on_row(i, out.rows[i]);
       if (control.on_progress)
         control.on_progress(done.fetch_add(1, std::memory_order_relaxed) + 1, times.size());

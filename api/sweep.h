@@ -66,6 +66,9 @@ struct SweepControl {
   // After each finished case, before on_progress: its index in the range and its row. Same
   // threads and rules as on_progress (a service stores the rows as they are flown).
   std::function<void(std::size_t index, const SweepRow& row)> on_row;
+  // After each finished case, before on_row: its index and the whole result its row came from
+  // (a Monte Carlo study's rows read more of it than a sweep row holds).
+  std::function<void(std::size_t index, const SimulationResult& result)> on_result;
   // Checked before each case is started: once true, no case is started; those in flight finish
   // and run_sweep returns the rows so far (complete = false when any case was left).
   const std::atomic<bool>* stop = nullptr;

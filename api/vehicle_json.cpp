@@ -164,6 +164,15 @@ AeroTables read_aero(JsonReader r) {
   a.cnp = coefficient(r, "cnp_per_rad", axes);
   a.cnr = coefficient(r, "cnr_per_rad", axes);
   a.cmq = coefficient(r, "cmq_per_rad", axes);
+  // Optional multipliers (1: the tables as written), what a Monte Carlo study disperses.
+  auto scale = [&](const std::string& key) {
+    if (!r.has(key)) return 1.0;
+    const double v = r.number(key);
+    if (!(v > 0 && v <= 10)) r.fail(key, short_value(v) + ": must be in (0, 10]");
+    return v;
+  };
+  a.axial_force_scale = scale("axial_force_scale");
+  a.normal_force_scale = scale("normal_force_scale");
   if (is_envelope_rule(a.alpha_rule)) {
     a.large_alpha = read_large_alpha(r.object("large_alpha"), mach, a.alpha_rule, alpha);
   } else if (r.has("large_alpha")) {
@@ -199,6 +208,17 @@ EngineSet read_engines(JsonReader r) {
     r.fail("exit_area_ft2", short_value(e.exit_area_ft2) +
                                 ": exit area times sea-level pressure must be below the vacuum "
                                 "thrust (sea-level thrust would not be positive)");
+  // Optional: each engine's thrust as a fraction of thrust_vac_lbf (absent: all 1).
+  if (r.has("thrust_factors")) {
+    e.thrust_factor = r.numbers("thrust_factors");
+    if (!e.thrust_factor.empty() && static_cast<int>(e.thrust_factor.size()) != e.count())
+      r.fail("thrust_factors", std::to_string(e.thrust_factor.size()) +
+                                   " values: one per engine (" + std::to_string(e.count()) + ")");
+    for (std::size_t i = 0; i < e.thrust_factor.size(); ++i)
+      if (!(e.thrust_factor[i] > 0.5 && e.thrust_factor[i] <= 1.5))
+        r.fail("thrust_factors/" + std::to_string(i),
+               short_value(e.thrust_factor[i]) + ": must be in (0.5, 1.5]");
+  }
   r.finish();
   return e;
 }
@@ -257,6 +277,8 @@ Configuration read_configuration(JsonReader r, const std::string& name) {
   c.name = name;
   c.acceleration_limit_g = r.positive("acceleration_limit_g");
   c.max_angular_accel_rad_s2 = r.positive("max_angular_accel_deg_s2") * kDegToRad;
+  // Optional (absent: no structural q-alpha limit; a user file of before).
+  if (r.has("max_q_alpha_psf_deg")) c.max_q_alpha_psf_deg = r.positive("max_q_alpha_psf_deg");
   c.engines = read_engines(r.object("engines"));
   c.mass = read_mass(r.object("mass_properties"));
   c.aero = read_aero(r.object("aero"));
@@ -420,7 +442,7 @@ Vehicle vehicle_from_json(const json& doc, const std::string& source) {
   return v;
 }
 
-Vehicle load_vehicle(const std::string& path) {
+json load_vehicle_document(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw ValidationError(path, {{"", "cannot open the file for reading"}});
   json doc;
@@ -429,7 +451,16 @@ Vehicle load_vehicle(const std::string& path) {
   } catch (const json::exception& e) {  // parse_error; out_of_range for 1e400 (docs/fuzzing.md)
     throw ValidationError(path, {{"", std::string("malformed JSON: ") + e.what()}});
   }
-  return vehicle_from_json(doc, path);
+  return doc;
+}
+
+const json& builtin_vehicle_document() {
+  static const json doc = load_vehicle_document(builtin_vehicle_path());
+  return doc;
+}
+
+Vehicle load_vehicle(const std::string& path) {
+  return vehicle_from_json(load_vehicle_document(path), path);
 }
 
 Vehicle load_builtin_vehicle() {

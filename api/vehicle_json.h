@@ -16,6 +16,11 @@ std::string builtin_vehicle_path();
 // Parses and validates a vehicle document; throws ValidationError naming `source`.
 Vehicle vehicle_from_json(const nlohmann::json& doc, const std::string& source);
 
+// The document of a file (a missing file or malformed JSON is a ValidationError), and of the
+// built-in data set (read once per process).
+nlohmann::json load_vehicle_document(const std::string& path);
+const nlohmann::json& builtin_vehicle_document();
+
 // Reads a file (a missing file or malformed JSON is a ValidationError too).
 Vehicle load_vehicle(const std::string& path);
 Vehicle load_builtin_vehicle();

@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   lass::cli::add_scenario_command(app, exit_code);
   lass::cli::add_run_command(app, exit_code);
   lass::cli::add_sweep_command(app, exit_code);
+  lass::cli::add_montecarlo_command(app, exit_code);
   lass::cli::add_parameters_command(app, exit_code);
   lass::cli::add_schema_command(app, exit_code);
   lass::cli::add_burnout_fit_command(app, exit_code);

@@ -50,8 +50,9 @@ AeroOutput aero(const AeroInput& in, const AtmosphereSample& atmosphere, const A
   const Eigen::Vector3d& v = in.velocity_platform_fps;
 
   // Air-relative velocity, 5.5.2: V_A = V_P - W_EP x R_P. The seed's gamma_R subtracts the
-  // launch pad's velocity SV_LPP instead (exact only on the pad); the exact V_A is used here.
-  o.air_velocity_platform_fps = v - in.earth_rate_platform_rad_s.cross(r);
+  // launch pad's velocity SV_LPP instead (exact only on the pad); the exact V_A is used here,
+  // less the wind V_W (calm: zero, and x - 0 == x, so a calm run is the windless one).
+  o.air_velocity_platform_fps = v - in.earth_rate_platform_rad_s.cross(r) - in.wind_platform_fps;
   const Eigen::Vector3d& va = o.air_velocity_platform_fps;
 
   // Thrust-plane frame, 5.5.2: U_XTP = UNIT(R_P), U_YTP = UNIT(V_P x R_P), U_ZTP = U_XTP x U_YTP.
@@ -81,6 +82,9 @@ AeroOutput aero(const AeroInput& in, const AtmosphereSample& atmosphere, const A
 
   o.coefficients = aero_coefficients(tables, o.alpha_rad * kRadToDeg, o.beta_rad * kRadToDeg,
                                      o.mach, in.body_rates_rad_s, o.airspeed_fps);
+  // The data set's multipliers (1: the tables as written; x * 1.0 == x), a dispersion's knobs.
+  o.coefficients.cx *= tables.axial_force_scale;
+  o.coefficients.cz *= tables.normal_force_scale;
   const AeroCoefficients& c = o.coefficients;
   const AeroReference& ref = tables.reference;
   const double qs = o.q_psf * ref.area_ft2;  // F_D = q S(K)

@@ -21,6 +21,7 @@ struct AeroInput {
   Eigen::Matrix3d body_from_platform = Eigen::Matrix3d::Identity();     // C_bp: v_b = C_bp v_p
   Eigen::Vector3d earth_rate_platform_rad_s = Eigen::Vector3d::Zero();  // W_EP
   Eigen::Vector3d body_rates_rad_s = Eigen::Vector3d::Zero();           // p, q, r
+  Eigen::Vector3d wind_platform_fps = Eigen::Vector3d::Zero();          // V_W (core/wind.h)
   // Altitude passed through to the output. The caller gives EOM's oblate-earth altitude H_V
   // (5.4.3); the seed's AERO used its own spherical h = |R_P| - K5 (5.5.2) for ATMOS3.
   double altitude_ft = 0;

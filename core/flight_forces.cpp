@@ -47,9 +47,9 @@ Environment environment(const FlightContext& c, const FlightState& s, const Rigi
   en.altitude_ft = oblate_altitude_ft(c.sc.earth, x.position_ft, c.pole_unit);
   const AtmosphereProperties a = dimensional(atmos3(en.altitude_ft * kMPerFt));
   en.atmosphere.pressure_psf = a.pressure_psf;
-  en.atmosphere.density_slug_ft3 = a.density_slug_ft3;
+  en.atmosphere.density_slug_ft3 = a.density_slug_ft3 * c.sc.density_scale;
   en.atmosphere.speed_of_sound_fps = a.speed_of_sound_fps;
-  en.atmosphere.density_ratio = a.density_slug_ft3 / kSeaLevelDensitySlugFt3;
+  en.atmosphere.density_ratio = en.atmosphere.density_slug_ft3 / kSeaLevelDensitySlugFt3;
   en.mass = s.cfg->mass.at(s.mass_slug);
   AeroInput ai;
   ai.position_platform_ft = x.position_ft;
@@ -58,6 +58,7 @@ Environment environment(const FlightContext& c, const FlightState& s, const Rigi
   ai.earth_rate_platform_rad_s = c.init.w_ep;
   ai.body_rates_rad_s = x.body_rates_rad_s;
   ai.altitude_ft = en.altitude_ft;
+  ai.wind_platform_fps = wind_platform_fps(c.sc.wind, en.altitude_ft, x.position_ft, c.pole_unit);
   en.aero = aero(ai, en.atmosphere, s.cfg->aero, en.mass);
   en.euler = x.euler;
   en.body_to_platform = ai.body_from_platform.transpose();

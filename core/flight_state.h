@@ -107,9 +107,10 @@ struct FlightState {
   SimulationResult result;
 };
 
-// The engine factors to hand the thrust sums: empty while every engine runs.
+// The engine factors to hand the thrust sums: the data set's thrust factors (empty: all 1) while
+// every engine runs.
 inline std::span<const double> engine_factors(const FlightState& s) {
-  if (!s.engine_out) return {};
+  if (!s.engine_out) return s.cfg->engines.thrust_factor;
   return {s.engine_factor.data(), static_cast<std::size_t>(s.cfg->engines.count())};
 }
 

@@ -11,6 +11,7 @@
 #include "core/earth.h"
 #include "core/eom.h"
 #include "core/table.h"
+#include "core/wind.h"
 
 namespace lass {
 
@@ -102,6 +103,8 @@ struct LaunchScenario {
   double sample_interval_s = 2.0;             // READO: every other major cycle
 
   EarthModel earth = EarthModel::lass_default();
+  WindProfile wind;            // calm by default
+  double density_scale = 1.0;  // ATMOS3's density times this (a dispersion's knob)
   AbortConfig abort;
 };
 

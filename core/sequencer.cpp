@@ -243,6 +243,7 @@ class Fun {
     summary.mode_flown = a.mode;
     summary.failure = a.failure;
     if (a.mode != AbortMode::kOrbit) summary.site_name = a.site_name;
+    summary.limit_broken = s_.result.structural_breach;  // the stack broke up before the abort
     summary.decision = std::move(s_.abort_decision);
     s_.abort_decision.reset();
     emit("abort_commanded", abort_description(a));
@@ -282,8 +283,11 @@ class Fun {
   void fail_engine() {
     s_.engine_out = true;
     s_.engine_factor.fill(0.0);
-    for (int i = 1; i < s_.cfg->engines.count(); ++i)
-      s_.engine_factor[static_cast<std::size_t>(i)] = 1.0;
+    const std::vector<double>& factor = s_.cfg->engines.thrust_factor;
+    for (int i = 1; i < s_.cfg->engines.count(); ++i) {
+      const auto k = static_cast<std::size_t>(i);
+      s_.engine_factor[k] = factor.empty() ? 1.0 : factor[k];
+    }
     s_.unlimited_thrust_accel_fps2 = unlimited_thrust(s_, s_.env).thrust_total_lbf / s_.mass_slug;
     emit("engine_out", "orbiter engine 1 fails");
   }
@@ -298,10 +302,11 @@ class Fun {
         s_.engines_on ? engine_thrust_lbf(s_.cfg->engines, s_.env.atmosphere.pressure_psf) : 0.0;
     std::array<double, kMaxEngines> per_engine{};
     const int n = s_.cfg->engines.count();
+    const std::span<const double> factor = engine_factors(s_);
     for (int i = 0; i < n; ++i) {
       const auto k = static_cast<std::size_t>(i);
       per_engine[k] = per_engine_lbf * s_.throttle;
-      if (s_.engine_out) per_engine[k] *= s_.engine_factor[k];
+      if (!factor.empty()) per_engine[k] *= factor[k];
     }
     AutopilotInput in;
     in.pass = pass;
@@ -359,6 +364,7 @@ class Fun {
       pk.max_accel_orbiter_g = std::max(pk.max_accel_orbiter_g, s_.accel_g);
     if (aero.q_psf > kAlphaPeakMinQPsf)
       pk.max_alpha_rad = std::max(pk.max_alpha_rad, std::abs(aero.alpha_rad));
+    if (s_.engines_on) track_q_alpha(aero);
     pk.max_heating_btu_ft2_s = std::max(pk.max_heating_btu_ft2_s, aero.heating_btu_ft2_s);
     // Attitude errors under E-guidance, powered flight: the peak of the transients that follow a
     // commanded step (the switch at GTPPCO, orbiter ignition), and the largest error once the
@@ -369,6 +375,23 @@ class Fun {
       if (s_.t >= s_.settle_until_s)
         pk.max_attitude_error_after_eguidance_rad =
             std::max(pk.max_attitude_error_after_eguidance_rad, err);
+    }
+  }
+
+  // q-alpha under thrust: the peak, and the configuration's structural limit before an abort.
+  void track_q_alpha(const AeroOutput& aero) {
+    const double q_alpha =
+        aero.q_psf * total_angle_of_attack(aero.alpha_rad, aero.beta_rad) * kRadToDeg;
+    Peaks& pk = s_.result.peaks;
+    if (q_alpha > pk.max_q_alpha_psf_deg) {
+      pk.max_q_alpha_psf_deg = q_alpha;
+      pk.max_q_alpha_t_s = s_.t;
+    }
+    const double limit = s_.cfg->max_q_alpha_psf_deg;
+    if (limit > 0 && q_alpha > limit && !s_.abort_commanded && !s_.result.structural_breach) {
+      s_.result.structural_breach = LimitBreach{"max_q_alpha_psf_deg", q_alpha, limit, s_.t};
+      emit("q_alpha_over_limit",
+           s_.cfg->name + " " + limit_breach_text(*s_.result.structural_breach));
     }
   }
 

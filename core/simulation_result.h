@@ -109,6 +109,9 @@ struct Peaks {
   double max_alpha_rad = 0, max_heating_btu_ft2_s = 0;
   double max_attitude_error_after_eguidance_rad = 0;  // settled: 15 s after each commanded step
   double max_attitude_error_transient_rad = 0;        // including the steps' transients
+  // q times the total angle of attack while the engines burn (the structural load of the stack
+  // under thrust; winds raise it), and when.
+  double max_q_alpha_psf_deg = 0, max_q_alpha_t_s = 0;
 };
 
 // The first of the orbiter's limits (OrbiterLimits) an abort broke.
@@ -176,6 +179,10 @@ struct SimulationResult {
   Peaks peaks;
   double end_t_s = 0;
   std::optional<AbortSummary> abort;  // when the scenario commanded one
+  // The first time the flying configuration's structural q-alpha limit (Configuration::
+  // max_q_alpha_psf_deg) was exceeded under thrust before any abort: the vehicle is lost there
+  // (an abort commanded later inherits it as the limit its orbiter broke).
+  std::optional<LimitBreach> structural_breach;
 };
 
 }  // namespace lass

@@ -90,6 +90,9 @@ struct AeroTables {
   Table2D cy_beta, cl_beta, cn_beta;  // side force, rolling, yawing moment per deg beta
   Table2D clp, clr, cnp, cnr, cmq;    // damping derivatives (COEFO's Clp, Clr, Cnp, Cnr; Cmq)
   LargeAlpha large_alpha;             // envelope rules only
+  // Multipliers of the axial and normal force coefficients (1 in the data set; a Monte Carlo
+  // study disperses them).
+  double axial_force_scale = 1.0, normal_force_scale = 1.0;
 };
 
 // Aerosurface authority (elevons with body flap, elevons differentially, rudder): the largest
@@ -108,6 +111,9 @@ struct EngineSet {
   double exit_area_ft2 = 0;                   // A_e, nozzle exit area per engine (EAEB, EAEO)
   double gimbal_limit_rad = 0;                // software gimbal stop
   double min_throttle = 0;                    // lowest fractional throttle EPT the engine can hold
+  // Each engine's thrust (and flow: same Isp) as a fraction of thrust_vac_lbf, P_E(i) of
+  // 5.7.3.1 while it runs; empty: all 1 (a Monte Carlo study disperses them per engine).
+  std::vector<double> thrust_factor;
 
   int count() const { return static_cast<int>(positions_ft.size()); }
   // T_SL = T_vac - A_e * P_SL, the sea-level thrust of 5.4.2 (ETSLB, ETSLO).
@@ -127,7 +133,10 @@ struct Configuration {
   double acceleration_limit_g = 0;      // GCD(2) A_LB = 2.5 (mated), GCD(3) A_LO = 3.0 (orbiter)
   double max_angular_accel_rad_s2 = 0;  // ACC limit (10 deg/s^2 in the seed)
   double rcs_torque_limit_ftlbf = 0;    // pseudo-RCS torque available when engines are off
-  Aerosurfaces surfaces;                // trim authority; none for the mated stack
+  // Structural q x total angle of attack while the configuration flies under thrust, psf deg
+  // (0: none); a launch that exceeds it is lost (q_alpha_over_limit).
+  double max_q_alpha_psf_deg = 0;
+  Aerosurfaces surfaces;  // trim authority; none for the mated stack
 };
 
 // The orbiter's limits for an abort (docs/vehicle-data.md gives each one's basis): the entry

@@ -35,6 +35,10 @@ ORBITER_LIMITS = dict(
     max_glide_flight_path_deg=5.0,     # ... nor climbing
     dump_rate_lb_s=1000.0,             # pressure-fed through both engines, ~1/4 of their burn flow
 )
+# Structural q-alpha of the mated stack under thrust (its ascent load limit; docs/vehicle-data.md,
+# "Structural q-alpha"): Shuttle-class ascent design envelopes run to about 3,000-3,500 psf deg;
+# 3,200 is about 4x this data set's calm-day peak (828 psf deg at 71 s).
+MATED_MAX_Q_ALPHA_PSF_DEG = 3200.0
 BOOSTER_ENGINE = dict(thrust_vac_lbf=600_000.0, isp_vac_s=439.0, exit_area_ft2=19.4,
                       gimbal_limit_deg=10.0, min_throttle=0.4)  # POST: 12 x 456,000 lbf, 439 s
 # Orbiter: POST's 1,431,000 lbf, 459 s, 154.6 ft^2 over the seed's 2 engines, the thrust raised
@@ -135,11 +139,15 @@ def mated():
         # Centre of pressure: the stack's planform centroid, near mid-length of the 270 ft stack
         # pulled aft by the booster's wings and fins.
         "large_alpha": large_alpha(mach, [15.0, 45.0], 0.2, 0.36, 110.0),
+        "axial_force_scale": 1.0,   # the multipliers a Monte Carlo study disperses
+        "normal_force_scale": 1.0,
     }
     return {
         "acceleration_limit_g": 2.5,
         "max_angular_accel_deg_s2": 10.0,
-        "engines": dict(BOOSTER_ENGINE, positions_ft=BOOSTER_POSITIONS),
+        "max_q_alpha_psf_deg": MATED_MAX_Q_ALPHA_PSF_DEG,
+        "engines": dict(BOOSTER_ENGINE, positions_ft=BOOSTER_POSITIONS,
+                        thrust_factors=[1.0] * len(BOOSTER_POSITIONS)),
         "mass_properties": mp,
         "aero": aero,
     }
@@ -204,11 +212,15 @@ def orbiter():
         # planform centroid, estimated 7 ft aft of the dry CG (the delta wing's centroid a third
         # of its ~97 ft root chord forward of its trailing edge, with the forebody).
         "large_alpha": large_alpha(ORB_MACH, [60.0, 90.0], 0.12, 0.22, 58.0),
+        "axial_force_scale": 1.0,
+        "normal_force_scale": 1.0,
     }
     return {
         "acceleration_limit_g": 3.0,
         "max_angular_accel_deg_s2": 10.0,
-        "engines": dict(ORBITER_ENGINE, positions_ft=ORBITER_POSITIONS),
+        "max_q_alpha_psf_deg": ORBITER_LIMITS["max_q_alpha_psf_deg"],
+        "engines": dict(ORBITER_ENGINE, positions_ft=ORBITER_POSITIONS,
+                        thrust_factors=[1.0] * len(ORBITER_POSITIONS)),
         "mass_properties": mp,
         "aero": aero,
         "aerosurfaces": aerosurfaces(),
