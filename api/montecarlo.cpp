@@ -179,9 +179,31 @@ MonteCarloRow row_of(const LoadedScenario& sc, std::size_t k, std::optional<doub
 // One case: its launch, or its aborts (a sweep of the case's launch on this thread).
 std::vector<MonteCarloRow> fly_case(const MonteCarloStudy& study, std::size_t k) {
   const std::vector<double> inputs = case_inputs(study, k);
-  const LoadedScenario sc = scenario_from_documents(case_document(study, k), study.vehicle_source,
-                                                    "case " + std::to_string(k), false);
   std::vector<MonteCarloRow> rows;
+  std::optional<LoadedScenario> loaded;
+  try {
+    loaded = scenario_from_documents(case_document(study, k), study.vehicle_source,
+                                     "case " + std::to_string(k), false);
+  } catch (const ValidationError& e) {
+    // A draw outside a field's rule (a tail the study did not truncate): not flown, a failure.
+    MonteCarloRow row;
+    row.case_index = k;
+    row.inputs = inputs;
+    row.status = row.outcome = "invalid";
+    row.outcome_reason = describe(e);
+    while (!row.outcome_reason.empty() && row.outcome_reason.back() == '\n')
+      row.outcome_reason.pop_back();
+    row.insertion_t_s = row.velocity_error_fps = row.altitude_error_ft = kNaN;
+    row.flight_path_error_deg = row.inclination_error_deg = row.range_to_site_nmi = kNaN;
+    row.max_q_psf = row.max_q_alpha_psf_deg = row.max_accel_g = kNaN;
+    if (!study.with_aborts) return {row};
+    for (const double t : study.abort_times_s) {
+      row.abort_time_s = t;
+      rows.push_back(row);
+    }
+    return rows;
+  }
+  const LoadedScenario& sc = *loaded;
   if (!study.with_aborts) {
     LaunchScenario launch = sc.scenario;
     Simulation sim(sc.vehicle, launch);

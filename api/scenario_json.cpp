@@ -29,7 +29,66 @@ using nlohmann::json;
 
 // The built-in scenarios other than the nominal (whose values are the table's defaults): the
 // fields they change, in interface units as they print.
+// The range's design wind (docs/montecarlo.md, "The design wind"): a synthetic profile shaped
+// like the 95th-percentile scalar wind speed envelopes of NASA-HDBK-1001 for the Cape (not their
+// table): ~15 ft/s at the surface rising to a jet-stream peak of 250 ft/s (76 m/s) at 42,000 ft,
+// falling to 60 ft/s by 75,000 ft; from the west, the jet stream's prevailing direction there.
+json design_wind() {
+  const json altitude = {0.0,     1000.0,  5000.0,  15000.0, 25000.0,  35000.0,
+                         42000.0, 48000.0, 60000.0, 75000.0, 100000.0, 150000.0};
+  const json speed = {15.0, 30.0, 60.0, 120.0, 180.0, 230.0, 250.0, 230.0, 120.0, 60.0, 40.0, 40.0};
+  return {{"altitude_ft", altitude},
+          {"speed_fps", speed},
+          {"from_deg", json(std::vector<double>(altitude.size(), 270.0))}};
+}
+
+// The 1-sigma set of nominal-dispersed (docs/montecarlo.md, "The dispersed nominal", gives each
+// basis): engine-to-engine thrust 0.5 %, Isp 0.1 %, propellant loads 0.1 %, dry weights 0.5 %,
+// CG 0.5 ft axial and 0.2 ft vertical, aerodynamic force coefficients 5 %, density 2 %, all
+// truncated at 3 sigma; the design wind's speed uniform from calm to the full profile, its
+// direction turned by up to +-30 deg (1 sigma 15 deg).
+json dispersed_parameters() {
+  json p = json::array();
+  auto normal = [&](const std::string& path, const char* kind, double sigma) {
+    p.push_back(
+        {{"path", path}, {"distribution", "normal"}, {kind, sigma}, {"truncate_sigma", 3.0}});
+  };
+  for (int i = 0; i < 12; ++i)
+    normal("/vehicle/configurations/mated/engines/thrust_factors/" + std::to_string(i), "sigma",
+           0.005);
+  for (int i = 0; i < 2; ++i)
+    normal("/vehicle/configurations/orbiter/engines/thrust_factors/" + std::to_string(i), "sigma",
+           0.005);
+  for (const char* c : {"mated", "orbiter"}) {
+    const std::string cfg = std::string("/vehicle/configurations/") + c;
+    normal(cfg + "/engines/isp_vac_s", "sigma_fraction", 0.001);
+    normal(cfg + "/mass_properties/cg_offset_ft/0", "sigma", 0.5);
+    normal(cfg + "/mass_properties/cg_offset_ft/2", "sigma", 0.2);
+    normal(cfg + "/aero/axial_force_scale", "sigma", 0.05);
+    normal(cfg + "/aero/normal_force_scale", "sigma", 0.05);
+  }
+  for (const char* s : {"booster", "orbiter"}) {
+    normal(std::string("/vehicle/stages/") + s + "/propellant_weight_lb", "sigma_fraction", 0.001);
+    normal(std::string("/vehicle/stages/") + s + "/dry_weight_lb", "sigma_fraction", 0.005);
+  }
+  normal("/scenario/atmosphere/density_scale", "sigma", 0.02);
+  p.push_back({{"path", "/scenario/wind/speed_scale"},
+               {"distribution", "uniform"},
+               {"low", 0.0},
+               {"high", 1.0}});
+  normal("/scenario/wind/from_offset_deg", "sigma", 15.0);
+  return p;
+}
+
 json builtin_changes(const std::string& name) {
+  if (name == "nominal-windy")
+    // The nominal launch through the design wind: q-alpha rises from ~830 to ~2,900 psf deg.
+    return {{"name", name}, {"wind", design_wind()}};
+  if (name == "nominal-dispersed")
+    // The nominal launch's 1-sigma dispersions through the design wind (lass montecarlo).
+    return {{"name", name},
+            {"wind", design_wind()},
+            {"dispersions", {{"seed", 1}, {"cases", 200}, {"parameters", dispersed_parameters()}}}};
   if (name == "abort-launch-site")
     // A booster-phase abort back to the pad (return to launch site, RTLS), with the heads-up
     // pitch-around: the orbiter rolls to 180 deg. At 190 s, the middle of the stretch that
@@ -234,8 +293,8 @@ std::string fnv1a_hex(const std::string& text) {
 }
 
 std::vector<std::string> builtin_scenario_names() {
-  std::vector<std::string> names = {"nominal", "abort-launch-site", "abort-downrange",
-                                    "abort-auto"};
+  std::vector<std::string> names = {"nominal",           "nominal-windy",   "nominal-dispersed",
+                                    "abort-launch-site", "abort-downrange", "abort-auto"};
   for (const auto& n : nesc_scenario_names()) names.push_back(n);  // free-flight check cases
   return names;
 }

@@ -1,5 +1,6 @@
 #include "api/vehicle_json.h"
 
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -244,6 +245,20 @@ MassProperties read_mass(JsonReader r) {
   };
   const auto ixx = inertia("ixx_1e6_slug_ft2", true), iyy = inertia("iyy_1e6_slug_ft2", true),
              izz = inertia("izz_1e6_slug_ft2", true), ixz = inertia("ixz_1e6_slug_ft2", false);
+  // Optional: a shift of every CG, [x, y, z] ft (absent: none), each within 10 ft.
+  Eigen::Vector3d offset = Eigen::Vector3d::Zero();
+  if (r.has("cg_offset_ft")) {
+    const auto o = r.numbers("cg_offset_ft", 3);
+    if (o.size() != 3)
+      r.fail("cg_offset_ft", "must hold exactly 3 numbers [x, y, z]");
+    else
+      for (int i = 0; i < 3; ++i) {
+        if (!(std::abs(o[static_cast<std::size_t>(i)]) <= 10))
+          r.fail("cg_offset_ft/" + std::to_string(i),
+                 short_value(o[static_cast<std::size_t>(i)]) + ": must be within 10 ft");
+        offset[i] = o[static_cast<std::size_t>(i)];
+      }
+  }
   if (!m.empty() && !(m.front() > 0))
     r.fail("mass_slug/0", short_value(m.front()) + ": must be positive");
   r.finish();
@@ -251,7 +266,9 @@ MassProperties read_mass(JsonReader r) {
                         z.size() == m.size() && ixx.size() == m.size() && iyy.size() == m.size() &&
                         izz.size() == m.size() && ixz.size() == m.size();
   if (!sizes_ok) return {};
-  return MassProperties(m, x, y, z, ixx, iyy, izz, ixz);
+  MassProperties mp(m, x, y, z, ixx, iyy, izz, ixz);
+  mp.cg_offset_ft = offset;
+  return mp;
 }
 
 Aerosurfaces read_surfaces(JsonReader r) {

@@ -65,6 +65,7 @@ MassPoint MassProperties::at(double mass_slug) const {
   MassPoint p;
   const FatSegment g = fat_segment(xcg_.x(), mass_slug);
   p.cg_ft = Eigen::Vector3d(fat(xcg_, g), fat(ycg_, g), fat(zcg_, g));
+  if (!cg_offset_ft.isZero(0.0)) p.cg_ft += cg_offset_ft;  // none: the table's bits, -0.0 kept
   p.ixx = fat(ixx_, g);
   p.iyy = fat(iyy_, g);
   p.izz = fat(izz_, g);

@@ -39,6 +39,8 @@ class MassProperties {
   bool empty() const { return xcg_.empty(); }
   double min_mass_slug() const { return xcg_.x().front(); }
   double max_mass_slug() const { return xcg_.x().back(); }
+  // A shift of every tabulated CG (0 in the data set; a Monte Carlo study disperses it).
+  Eigen::Vector3d cg_offset_ft = Eigen::Vector3d::Zero();
 
  private:
   Table1D xcg_, ycg_, zcg_, ixx_, iyy_, izz_, ixz_;

@@ -148,7 +148,7 @@ def mated():
         "max_q_alpha_psf_deg": MATED_MAX_Q_ALPHA_PSF_DEG,
         "engines": dict(BOOSTER_ENGINE, positions_ft=BOOSTER_POSITIONS,
                         thrust_factors=[1.0] * len(BOOSTER_POSITIONS)),
-        "mass_properties": mp,
+        "mass_properties": dict(mp, cg_offset_ft=[0.0, 0.0, 0.0]),  # a study disperses it
         "aero": aero,
     }
 
@@ -221,7 +221,7 @@ def orbiter():
         "max_q_alpha_psf_deg": ORBITER_LIMITS["max_q_alpha_psf_deg"],
         "engines": dict(ORBITER_ENGINE, positions_ft=ORBITER_POSITIONS,
                         thrust_factors=[1.0] * len(ORBITER_POSITIONS)),
-        "mass_properties": mp,
+        "mass_properties": dict(mp, cg_offset_ft=[0.0, 0.0, 0.0]),  # a study disperses it
         "aero": aero,
         "aerosurfaces": aerosurfaces(),
     }

@@ -1,0 +1,78 @@
+// `lass montecarlo` from the outside: the same document for --jobs 1 and --jobs 2 and, under
+// `mpirun --oversubscribe -np 3 ... --mpi`, byte for byte the single-process document; --case K
+// prints a scenario `lass run` flies to its row; a bad path is refused naming it (exit 2).
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "tests/cli/run_command.h"
+
+namespace {
+
+using lass::testing_cli::run_lass;
+using nlohmann::json;
+using ::testing::HasSubstr;
+
+std::string study_file() {
+  const std::string path = ::testing::TempDir() + "/lass_mc_study.json";
+  json doc = json::parse(run_lass("scenario nominal-dispersed").out);
+  doc["dispersions"]["cases"] = 7;
+  std::ofstream(path) << doc.dump();
+  return path;
+}
+
+TEST(MonteCarloCli, SameBytesForOneTwoThreadsAndThreeMpiRanks) {
+  const std::string file = study_file();
+  const auto one = run_lass("montecarlo " + file + " --jobs 1");
+  ASSERT_EQ(one.status, 0) << one.err;
+  EXPECT_EQ(run_lass("montecarlo " + file + " --jobs 2").out, one.out);
+  const json doc = json::parse(one.out);
+  EXPECT_EQ(doc["rows"].size(), 7u);
+  EXPECT_EQ(doc["summary"]["cases"], 7);
+
+  // Open MPI refuses root without these (CI runs as root); loopback only, no other hosts.
+  const std::string out = ::testing::TempDir() + "/lass_mc_mpi.json";
+  const std::string cmd =
+      "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_btl=self,vader "
+      "mpirun --oversubscribe -np 3 " +
+      std::string(LASS_EXE) + " montecarlo " + file + " --mpi > " + out + " 2>" + out + ".err";
+  if (std::system("command -v mpirun > /dev/null") != 0) GTEST_SKIP() << "no mpirun";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  std::ifstream in(out);
+  const std::string mpi((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(mpi, one.out);
+}
+
+TEST(MonteCarloCli, CaseKIsAScenarioLassRunFliesToItsRow) {
+  const std::string file = study_file();
+  const json doc = json::parse(run_lass("montecarlo " + file).out);
+  const auto scenario = run_lass("montecarlo " + file + " --case 4");
+  ASSERT_EQ(scenario.status, 0) << scenario.err;
+  EXPECT_FALSE(json::parse(scenario.out).contains("dispersions"));
+  const json run = json::parse(run_lass("run -", scenario.out).out);
+  const json& row = doc["rows"][4];
+  EXPECT_EQ(row["insertion_t_s"], run["insertion"]["t_s"]);
+  EXPECT_EQ(row["max_q_alpha_psf_deg"], run["peaks"]["max_q_alpha_psf_deg"]);
+  EXPECT_EQ(row["max_accel_g"], run["peaks"]["max_accel_g"]);
+}
+
+TEST(MonteCarloCli, BadInputNamesTheField) {
+  json doc = json::parse(run_lass("scenario nominal-dispersed").out);
+  doc["dispersions"]["parameters"][3]["path"] = "/vehicle/configurations/mated/engines/thrust";
+  const auto r = run_lass("montecarlo -", doc.dump());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_THAT(r.err, HasSubstr("/dispersions/parameters/3/path"));
+  EXPECT_THAT(r.err, HasSubstr("/configurations/mated/engines/thrust"));
+  const auto c = run_lass("montecarlo " + study_file() + " --case 7");
+  EXPECT_EQ(c.status, 2);
+  EXPECT_THAT(c.err, HasSubstr("--case"));
+  const auto t = run_lass("montecarlo " + study_file() + " --abort-times 10:5:1");
+  EXPECT_EQ(t.status, 2);
+  EXPECT_THAT(t.err, HasSubstr("--abort-times"));
+}
+
+}  // namespace
