@@ -23,6 +23,10 @@ struct WorkLimits {
   // realtime_factor: 0 flies as fast as it can; otherwise simulated seconds per wall-clock
   // second within [min, max]. Below 0.01 a full-length run would hold a worker for months.
   double min_realtime_factor = 0.01, max_realtime_factor = 1000;
+  // Flights a Monte Carlo study of the service may ask for: cases x abort times (cases alone
+  // without abort times), as many as a sweep's cases. 1,000 nominal launches take about a second
+  // of both cores; an abort case of mode auto flies its candidates within one flight's budget.
+  double study_flights = 100'000;
 };
 inline constexpr WorkLimits kWorkLimits{};
 

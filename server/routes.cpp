@@ -16,11 +16,12 @@ Routes::Routes(storage::Store& store, Hub& hub, RunManager& runs, const ServerOp
       runs_(runs),
       options_(options),
       loopback_(is_loopback_host(options.host)),
-      sweeps_(store, static_cast<unsigned>(std::max(1, static_cast<int>(runs.workers())))) {
+      batches_(store, static_cast<unsigned>(std::max(1, static_cast<int>(runs.workers())))) {
   add_meta_routes();
   add_run_routes();
   add_sample_routes();
   add_sweep_routes();
+  add_study_routes();
 }
 
 std::optional<std::int64_t> Routes::telemetry_target(const std::string& target) {

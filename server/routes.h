@@ -1,8 +1,8 @@
 #pragma once
 // The HTTP API of `lass serve` (docs/api.md, api/openapi.json): the route table and its
 // handlers, in files by resource (meta_routes, run_routes, sample_routes, sweep_routes,
-// static_files). Every error is application/problem+json (RFC 9457). Transport-free: a request
-// in, a response out; the Asio sessions ask exec_of() where a request may run.
+// study_routes, static_files). Every error is application/problem+json (RFC 9457). Transport-free:
+// a request in, a response out; the Asio sessions ask exec_of() where a request may run.
 
 #include <cstdint>
 #include <map>
@@ -13,12 +13,12 @@
 #include <string>
 
 #include "api/json_reader.h"
+#include "server/batch_runner.h"
 #include "server/http_util.h"
 #include "server/hub.h"
 #include "server/request_guard.h"
 #include "server/router.h"
 #include "server/run_manager.h"
-#include "server/sweep_runner.h"
 #include "storage/store.h"
 
 namespace lass::server {
@@ -60,8 +60,8 @@ class Routes {
   static std::optional<std::int64_t> telemetry_target(const std::string& target);
   // The run document of GET /api/runs/{id}.
   nlohmann::json run_document(const storage::RunRecord& r, bool full = true) const;
-  // At shutdown: stops the running sweep (stored interrupted) and the sweep worker.
-  void stop_sweeps() { sweeps_.stop(); }
+  // At shutdown: stops the running sweep or study (stored interrupted) and their worker.
+  void stop_sweeps() { batches_.stop(); }
 
  private:
   Response route(const Request& req, const std::string& client) const;
@@ -69,6 +69,7 @@ class Routes {
   void add_run_routes();
   void add_sample_routes();
   void add_sweep_routes();
+  void add_study_routes();
   Response static_file(const Request& req, const Target& t) const;
 
   // run_routes.cpp
@@ -89,6 +90,14 @@ class Routes {
   Response get_sweep(const Call& c);
   Response cancel_sweep(const Call& c);
   Response sweep_response(std::int64_t id, http::status status);
+  // study_routes.cpp
+  Response post_study(const Call& c);
+  Response import_study(const Call& c);
+  Response list_studies(const Call& c);
+  Response get_study(const Call& c);
+  Response cancel_study(const Call& c);
+  Response get_study_case(const Call& c);
+  storage::SweepRecord existing_study(const std::string& id_segment);
 
   struct CachedDocument {
     storage::RunRecord record;  // the row it was made from
@@ -104,7 +113,7 @@ class Routes {
   std::mutex idempotency_mutex_;
   std::mutex doc_cache_mutex_;
   std::map<std::int64_t, CachedDocument> doc_cache_;  // run id -> its last document
-  SweepRunner sweeps_;
+  BatchRunner batches_;                               // sweeps and studies
 };
 
 // The scenario of a request body (`scenario`: an object or a built-in's name) validated, its

@@ -43,7 +43,18 @@ Response Routes::post_sweep(const Call& c) {
     throw HttpError{http::status::unprocessable_entity, "Invalid sweep request",
                     std::to_string(errors.size()) + " invalid field(s)", problem_errors(errors)};
   const std::int64_t id = store_.create_sweep(label, doc.dump(), api::code_version());
-  if (!sweeps_.submit({id, std::move(*loaded), from_s, to_s, step_s})) {
+  auto work = [scenario = std::move(*loaded), from_s, to_s, step_s](BatchRunner::Sink& sink) {
+    api::SweepControl control;
+    control.stop = sink.stop;
+    control.on_progress = [&](std::size_t done, std::size_t total) { sink.progress(done, total); };
+    control.on_row = [&](std::size_t i, const api::SweepRow& row) {
+      sink.row(static_cast<std::int64_t>(i), api::sweep_row_to_json(row).dump());
+    };
+    const api::SweepResult r = api::run_sweep(scenario, from_s, to_s, step_s, sink.jobs, control);
+    return BatchRunner::Flown{api::sweep_to_json(r).dump(), r.rows.size(), r.cases_total,
+                              r.complete};
+  };
+  if (!batches_.submit({id, "sweep", std::move(work)})) {
     store_.update_sweep(id, "failed", 0.0, "", "the sweep queue was full");
     Response r = problem(http::status::service_unavailable, "Service unavailable",
                          "the sweep queue is full; retry later");
@@ -58,7 +69,7 @@ Response Routes::post_sweep(const Call& c) {
 
 Response Routes::sweep_response(std::int64_t id, http::status status) {
   auto rec = store_.sweep(id);
-  if (!rec) not_found("no sweep " + std::to_string(id));
+  if (!rec || rec->kind != "sweep") not_found("no sweep " + std::to_string(id));
   auto nullable = [](const std::string& s) { return s.empty() ? json(nullptr) : json(s); };
   json doc{{"id", rec->id},
            {"status", rec->status},
@@ -96,7 +107,7 @@ Response Routes::sweep_response(std::int64_t id, http::status status) {
     const json result = api::sweep_to_json(partial);
     doc["rows"] = result["rows"];
     doc["summary"] = result["summary"];
-    // As a stopped sweep's own document says it (SweepRunner::execute).
+    // As a stopped sweep's own document says it (BatchRunner::execute).
     doc["error"] = rec->error + ": " + std::to_string(partial.rows.size()) + " of " +
                    std::to_string(partial.cases_total) + " cases flown";
     doc["progress"]["fraction"] = partial.cases_total ? static_cast<double>(partial.rows.size()) /
@@ -119,8 +130,9 @@ Response Routes::get_sweep(const Call& c) {
 Response Routes::cancel_sweep(const Call& c) {
   const auto id = parse_id(c.params[0]);
   if (!id) not_found("no such sweep");
-  if (!store_.sweep(*id)) not_found("no sweep " + c.params[0]);
-  const bool cancelled = sweeps_.cancel(*id) == SweepRunner::Cancel::kCancelled;
+  const auto rec = store_.sweep(*id);
+  if (!rec || rec->kind != "sweep") not_found("no sweep " + c.params[0]);
+  const bool cancelled = batches_.cancel(*id) == BatchRunner::Cancel::kCancelled;
   store_.flush();
   if (!cancelled)
     throw HttpError{

@@ -119,6 +119,12 @@ CREATE TABLE sweep_rows (
   PRIMARY KEY (sweep_id, idx)
 ) WITHOUT ROWID;
 )sql"},
+      // 4: Monte Carlo studies (POST /api/studies) live in `sweeps` beside the abort sweeps, one
+      // queue, progress, rows and restart rule for both; `kind` tells them apart.
+      {R"sql(
+ALTER TABLE sweeps ADD COLUMN kind TEXT NOT NULL DEFAULT 'sweep';
+CREATE INDEX sweeps_kind ON sweeps(kind, id);
+)sql"},
   };
   return list;
 }

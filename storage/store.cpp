@@ -180,8 +180,8 @@ void Store::open_writer() {
     interrupted_on_open_ = sqlite3_changes(db->handle());
     db->prepare(
           "UPDATE sweeps SET status='interrupted', finished_at=?, "
-          "error=CASE status WHEN 'running' THEN 'the server stopped during the sweep' ELSE 'the "
-          "server stopped before the sweep started' END "
+          "error=CASE status WHEN 'running' THEN 'the server stopped during the ' || kind ELSE "
+          "'the server stopped before the ' || kind || ' started' END "
           "WHERE status IN ('queued','running')",
           {now_iso8601()})
         .run();
@@ -532,14 +532,14 @@ void Store::finish_run(std::int64_t id, const std::string& status, const std::st
 }
 
 std::int64_t Store::create_sweep(const std::string& label, const std::string& request_json,
-                                 const std::string& code_version) {
+                                 const std::string& code_version, const std::string& kind) {
   const std::int64_t id = take_id(next_sweep_id_);
   const std::string created = now_iso8601();
   apply_and_wait([=](Connection& db) {
     db.prepare(
-          "INSERT INTO sweeps(id, status, created_at, label, request_json, code_version) "
-          "VALUES (?, 'queued', ?, ?, ?, ?)",
-          {id, created, label, request_json, code_version})
+          "INSERT INTO sweeps(id, status, created_at, label, request_json, code_version, kind) "
+          "VALUES (?, 'queued', ?, ?, ?, ?, ?)",
+          {id, created, label, request_json, code_version, kind})
         .run();
   });
   return id;
@@ -587,14 +587,14 @@ std::vector<std::pair<std::int64_t, std::string>> Store::sweep_rows(std::int64_t
   return out;
 }
 
-std::optional<SweepRecord> Store::sweep(std::int64_t id) {
-  ReaderLease db(*this);
-  auto& st = db->prepare(
-      "SELECT id, status, created_at, IFNULL(started_at,''), IFNULL(finished_at,''), label, "
-      "request_json, code_version, progress_fraction, IFNULL(result_json,''), IFNULL(error,'') "
-      "FROM sweeps WHERE id=?",
-      {id});
-  if (!st.step()) return std::nullopt;
+namespace {
+
+// The columns of a SweepRecord, its document (result_json) last: a listing leaves it out.
+constexpr const char* kSweepColumns =
+    "id, status, created_at, IFNULL(started_at,''), IFNULL(finished_at,''), label, "
+    "request_json, code_version, progress_fraction, IFNULL(error,''), kind";
+
+SweepRecord sweep_record(Statement& st) {
   SweepRecord r;
   r.id = st.int_at(0);
   r.status = st.text_at(1);
@@ -605,9 +605,35 @@ std::optional<SweepRecord> Store::sweep(std::int64_t id) {
   r.request_json = st.text_at(6);
   r.code_version = st.text_at(7);
   r.progress_fraction = st.real_at(8);
-  r.result_json = st.text_at(9);
-  r.error = st.text_at(10);
+  r.error = st.text_at(9);
+  r.kind = st.text_at(10);
   return r;
+}
+
+}  // namespace
+
+std::optional<SweepRecord> Store::sweep(std::int64_t id) {
+  ReaderLease db(*this);
+  static const std::string sql =
+      std::string("SELECT ") + kSweepColumns + ", IFNULL(result_json,'') FROM sweeps WHERE id=?";
+  auto& st = db->prepare(sql.c_str(), {id});
+  if (!st.step()) return std::nullopt;
+  SweepRecord r = sweep_record(st);
+  r.result_json = st.text_at(11);
+  while (st.step()) {
+  }  // to the end: no read transaction left open
+  return r;
+}
+
+std::vector<SweepRecord> Store::sweeps(const SweepQuery& q) {
+  ReaderLease db(*this);
+  static const std::string sql =
+      std::string("SELECT ") + kSweepColumns +
+      " FROM sweeps WHERE kind=? AND (?=0 OR id<?) ORDER BY id DESC LIMIT ?";
+  auto& st = db->prepare(sql.c_str(), {q.kind, q.before_id, q.before_id, std::int64_t{q.limit}});
+  std::vector<SweepRecord> out;
+  while (st.step()) out.push_back(sweep_record(st));
+  return out;
 }
 
 void Store::delete_run(std::int64_t id) {

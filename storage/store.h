@@ -44,12 +44,20 @@ struct RunRecord {
   bool operator==(const RunRecord&) const = default;
 };
 
+// An abort sweep (kind "sweep") or a Monte Carlo study (kind "study"): one table, one life cycle.
 struct SweepRecord {
   std::int64_t id = 0;
   std::string status;  // queued | running | completed | failed | cancelled | interrupted
   std::string created_at, started_at, finished_at, label, request_json, code_version;
   double progress_fraction = 0;
-  std::string result_json, error;  // the `lass sweep` document; empty when absent
+  std::string result_json, error;  // the `lass sweep` / `lass montecarlo` document; empty: none
+  std::string kind = "sweep";
+};
+
+struct SweepQuery {
+  std::string kind = "sweep";
+  int limit = 50;
+  std::int64_t before_id = 0;  // 0: from the newest
 };
 
 struct RunQuery {
@@ -114,9 +122,10 @@ class Store {
                   const std::string& error, std::function<void()> committed = {});
   // Deletes a run with its samples and events; waits for the commit.
   void delete_run(std::int64_t id);
-  // Sweeps: a queued row (waits for the commit), then status / progress / result updates.
+  // Sweeps and studies: a queued row (waits for the commit), then status / progress / result
+  // updates.
   std::int64_t create_sweep(const std::string& label, const std::string& request_json,
-                            const std::string& code_version);
+                            const std::string& code_version, const std::string& kind = "sweep");
   void update_sweep(std::int64_t id, const std::string& status, double fraction,
                     const std::string& result_json = "", const std::string& error = "");
   // Rows of a running sweep as they are flown: each row's JSON object at its index in the range
@@ -132,6 +141,8 @@ class Store {
   std::optional<RunRecord> run(std::int64_t id);
   std::vector<RunRecord> runs(const RunQuery& q);
   std::optional<SweepRecord> sweep(std::int64_t id);
+  // Sweeps (or studies) of q.kind, newest first, without their documents (result_json empty).
+  std::vector<SweepRecord> sweeps(const SweepQuery& q);
   // The stored rows of a sweep (add_sweep_rows) by index: the JSON objects.
   std::vector<std::pair<std::int64_t, std::string>> sweep_rows(std::int64_t id);
   // Samples with from_s <= t_s <= to_s and seq > after_seq, ascending by seq; limit < 0: all.

@@ -1,0 +1,302 @@
+// /api/studies: Monte Carlo studies (api/montecarlo.h) flown in the background by the runner of
+// the sweeps and stored beside them (kind "study"): submit, import a document made elsewhere
+// (`lass montecarlo --mpi` on a cluster), list, one study's document, cancel, and any case as a
+// flyable scenario (the dashboard's "fly this case").
+#include <charconv>
+
+#include "api/errors.h"
+#include "api/limits.h"
+#include "api/montecarlo.h"
+#include "api/request_json.h"
+#include "api/result_json.h"
+#include "server/routes.h"
+
+namespace lass::server {
+
+using nlohmann::json;
+
+namespace {
+
+constexpr int kDefaultStudyLimit = 50, kMaxStudyLimit = 500;
+
+json nullable(const std::string& s) {
+  return s.empty() ? json(nullptr) : json(s);
+}
+
+// Shortest text that reads back as the same double.
+std::string exact(double v) {
+  char buf[32];
+  return std::string(buf, std::to_chars(buf, buf + sizeof buf, v).ptr);
+}
+
+// The study of a POST /api/studies body {scenario, abort_times?: {from_s, to_s, step_s}, cases?,
+// seed?, label?}, read as `lass montecarlo` reads its file and options; errors are appended
+// with the body's paths. Also rebuilds a stored study from its request.
+std::optional<api::MonteCarloStudy> read_study(const json& doc,
+                                               std::vector<api::FieldError>& errors,
+                                               std::string* label = nullptr) {
+  api::JsonReader body(doc, "", errors);
+  api::StudyOverrides overrides;
+  if (body.has("cases")) {
+    const double n = body.in_range("cases", 1, api::kWorkLimits.study_flights);
+    if (n != static_cast<double>(static_cast<std::size_t>(n)))
+      body.fail("cases", exact(n) + ": a whole number of cases");
+    overrides.cases = static_cast<std::size_t>(n);
+  }
+  if (body.has("seed")) {
+    const json& seed = body.raw("seed");
+    if (!seed.is_number_unsigned())
+      body.fail("seed", api::short_value(seed) + ": a non-negative integer");
+    else
+      overrides.seed = seed.get<std::uint64_t>();
+  }
+  if (body.has("abort_times")) {
+    api::JsonReader times = body.object("abort_times");
+    const double from_s = times.number("from_s"), to_s = times.number("to_s");
+    const double step_s = times.number_or("step_s", 5);
+    times.finish();
+    overrides.abort_times = exact(from_s) + ":" + exact(to_s) + ":" + exact(step_s);
+  }
+  const std::string l = api::read_label(body);
+  if (label) *label = l;
+  const json scenario = api::read_scenario(body);
+  body.finish();
+  // As for runs (routes.cpp, request_scenario): the service reads no files named by a client.
+  if (scenario.is_object() && scenario.contains("vehicle_file") &&
+      !(scenario["vehicle_file"].is_string() &&
+        scenario["vehicle_file"].get_ref<const std::string&>().empty()))
+    errors.push_back({"/scenario/vehicle_file",
+                      "must be empty over HTTP: the service flies the built-in vehicle data set"});
+  if (!errors.empty()) return std::nullopt;
+  try {
+    api::MonteCarloStudy study = api::study_from_json(scenario, "scenario", overrides);
+    const double flights =
+        static_cast<double>(study.cases) *
+        static_cast<double>(std::max<std::size_t>(1, study.abort_times_s.size()));
+    if (flights > api::kWorkLimits.study_flights) {
+      errors.push_back(
+          {"/cases", std::to_string(study.cases) + " cases x " +
+                         std::to_string(study.abort_times_s.size()) + " abort times = " +
+                         std::to_string(static_cast<std::size_t>(flights)) + " flights: at most " +
+                         std::to_string(static_cast<std::size_t>(api::kWorkLimits.study_flights)) +
+                         " per study"});
+      return std::nullopt;
+    }
+    return study;
+  } catch (const api::ValidationError& e) {
+    static const std::map<std::string, std::string> names = {
+        {"--abort-times", "/abort_times"}, {"--cases", "/cases"}, {"--seed", "/seed"}};
+    for (const auto& fe : e.errors())
+      errors.push_back(
+          {names.count(fe.path) ? names.at(fe.path) : "/scenario" + fe.path, fe.message});
+  }
+  return std::nullopt;
+}
+
+// The rows a study cut short by a crash stored as it flew (one JSON array per case, by case
+// index), as a stopped study's document gives them: the consecutive cases from the first.
+json partial_document(const storage::SweepRecord& rec, storage::Store& store) {
+  std::vector<api::FieldError> errors;
+  const auto study = read_study(json::parse(rec.request_json, nullptr, false), errors);
+  if (!study) return nullptr;
+  api::MonteCarloResult partial;
+  partial.complete = false;
+  std::int64_t expected = 0;
+  for (const auto& [idx, data] : store.sweep_rows(rec.id)) {
+    if (idx != expected++) break;  // cases past a gap were flown out of order: left out
+    for (const auto& row : json::parse(data, nullptr, false))
+      partial.rows.push_back(api::montecarlo_row_from_json(*study, row));
+    ++partial.cases_done;
+  }
+  return api::montecarlo_to_json(*study, partial);
+}
+
+}  // namespace
+
+void Routes::add_study_routes() {
+  auto to = [this](Response (Routes::*f)(const Call&)) {
+    return [this, f](const Call& c) { return (this->*f)(c); };
+  };
+  router_.add(http::verb::get, "/api/studies", to(&Routes::list_studies));
+  router_.add(http::verb::post, "/api/studies", to(&Routes::post_study));
+  router_.add(http::verb::post, "/api/studies/import", to(&Routes::import_study));
+  router_.add(http::verb::get, "/api/studies/{id}", to(&Routes::get_study));
+  router_.add(http::verb::post, "/api/studies/{id}/cancel", to(&Routes::cancel_study));
+  router_.add(http::verb::get, "/api/studies/{id}/cases/{k}/scenario", to(&Routes::get_study_case));
+}
+
+namespace {
+
+// A study's resource: its state, and with `full` its request and its `lass montecarlo`
+// document (null until it has one).
+json study_document(const storage::SweepRecord& r, storage::Store& store, bool full) {
+  const std::string self = "/api/studies/" + std::to_string(r.id);
+  const json request = json::parse(r.request_json, nullptr, false);
+  json doc{{"id", r.id},
+           {"status", r.status},
+           {"created_at", r.created_at},
+           {"started_at", nullable(r.started_at)},
+           {"finished_at", nullable(r.finished_at)},
+           {"label", r.label},
+           {"code_version", r.code_version},
+           {"imported", request.is_object() && request.value("imported", false)},
+           {"progress", {{"fraction", r.progress_fraction}}},
+           {"error", nullable(r.error)},
+           {"links", {{"self", self}, {"cancel", self + "/cancel"}}}};
+  if (!full) return doc;
+  doc["request"] = request;
+  if (!r.result_json.empty())
+    doc["document"] = json::parse(r.result_json, nullptr, false);
+  else if (r.status == "interrupted")
+    doc["document"] = partial_document(r, store);
+  else
+    doc["document"] = nullptr;
+  return doc;
+}
+
+}  // namespace
+
+storage::SweepRecord Routes::existing_study(const std::string& id_segment) {
+  const auto id = parse_id(id_segment);
+  if (!id) not_found("no such study");
+  auto rec = store_.sweep(*id);
+  if (!rec || rec->kind != "study") not_found("no study " + id_segment);
+  return *rec;
+}
+
+// POST /api/studies: validated like `lass montecarlo`, stored, flown in the background; 202.
+Response Routes::post_study(const Call& c) {
+  const json doc = api::parse_request_body(c.req.body());
+  std::vector<api::FieldError> errors;
+  std::string label;
+  auto study = read_study(doc, errors, &label);
+  if (!study)
+    throw HttpError{http::status::unprocessable_entity, "Invalid study request",
+                    std::to_string(errors.size()) + " invalid field(s)", problem_errors(errors)};
+  const std::int64_t id = store_.create_sweep(label, doc.dump(), api::code_version(), "study");
+  auto work = [study = std::move(*study)](BatchRunner::Sink& sink) {
+    api::MonteCarloControl control;
+    control.stop = sink.stop;
+    control.on_progress = [&](std::size_t done, std::size_t total) { sink.progress(done, total); };
+    control.on_case = [&](const std::vector<api::MonteCarloRow>& rows) {
+      if (rows.empty()) return;
+      json out = json::array();
+      for (const auto& row : rows) out.push_back(api::montecarlo_row_to_json(study, row));
+      sink.row(static_cast<std::int64_t>(rows.front().case_index), out.dump());
+    };
+    const api::MonteCarloResult r = api::run_montecarlo(study, sink.jobs, control);
+    return BatchRunner::Flown{api::montecarlo_to_json(study, r).dump(), r.cases_done, study.cases,
+                              r.complete};
+  };
+  if (!batches_.submit({id, "study", std::move(work)})) {
+    store_.update_sweep(id, "failed", 0.0, "", "the queue of sweeps and studies was full");
+    Response r = problem(http::status::service_unavailable, "Service unavailable",
+                         "the queue of sweeps and studies is full; retry later");
+    r.set(http::field::retry_after, "10");
+    return r;
+  }
+  store_.flush();
+  json body = study_document(*store_.sweep(id), store_, false);
+  body["status"] = "queued";  // as accepted, whatever the runner has done since
+  body["started_at"] = nullptr;
+  body["progress"]["fraction"] = 0.0;
+  Response r = json_response(http::status::accepted, body);
+  r.set(http::field::location, "/api/studies/" + std::to_string(id));
+  return r;
+}
+
+// POST /api/studies/import: a `lass montecarlo` document made elsewhere, stored as a completed
+// study (its shape checked, its numbers taken as they are).
+Response Routes::import_study(const Call& c) {
+  const json doc = api::parse_request_body(c.req.body());
+  std::vector<api::FieldError> errors;
+  auto need = [&](const char* key, json::value_t type, const char* what) {
+    if (!doc.contains(key) || doc[key].type() != type)
+      errors.push_back({std::string("/") + key,
+                        (doc.contains(key) ? api::short_value(doc[key]) : std::string("absent")) +
+                            ": must be " + what + " (the `lass montecarlo` document)"});
+  };
+  need("study", json::value_t::object, "an object");
+  need("rows", json::value_t::array, "an array");
+  need("summary", json::value_t::object, "an object");
+  if (errors.empty()) {
+    for (std::size_t i = 0; i < doc["rows"].size(); ++i)
+      if (!doc["rows"][i].is_object() || !doc["rows"][i].contains("case")) {
+        errors.push_back({"/rows/" + std::to_string(i), "must be a row object with its `case`"});
+        break;
+      }
+    if (!doc["summary"].contains("p_success"))
+      errors.push_back({"/summary/p_success", "absent: the summary of a `lass montecarlo` run"});
+  }
+  if (!errors.empty())
+    throw HttpError{http::status::unprocessable_entity, "Invalid study document",
+                    std::to_string(errors.size()) + " invalid field(s)", problem_errors(errors)};
+  const json request{{"imported", true}, {"study", doc["study"]}};
+  const std::string label = doc["study"].value("scenario_name", std::string());
+  const std::int64_t id = store_.create_sweep(label, request.dump(), api::code_version(), "study");
+  store_.update_sweep(id, "completed", 1.0, doc.dump());
+  store_.flush();
+  Response r =
+      json_response(http::status::created, study_document(*store_.sweep(id), store_, false));
+  r.set(http::field::location, "/api/studies/" + std::to_string(id));
+  return r;
+}
+
+Response Routes::list_studies(const Call& c) {
+  const Target& t = c.target;
+  only_query(t, {"limit", "cursor"});
+  storage::SweepQuery q;
+  q.kind = "study";
+  const int limit = query_int(t, "limit", kDefaultStudyLimit, 1, kMaxStudyLimit);
+  q.limit = limit + 1;
+  q.before_id = read_cursor(t, "before");
+  auto recs = store_.sweeps(q);
+  json next = nullptr;
+  if (static_cast<int>(recs.size()) > limit) {
+    recs.resize(static_cast<std::size_t>(limit));
+    next = make_cursor("before", recs.back().id);
+  }
+  json list = json::array();
+  for (const auto& r : recs) list.push_back(study_document(r, store_, false));
+  return json_response(http::status::ok, {{"studies", list}, {"next", next}});
+}
+
+Response Routes::get_study(const Call& c) {
+  return json_response(http::status::ok, study_document(existing_study(c.params[0]), store_, true));
+}
+
+// POST /api/studies/{id}/cancel, as for sweeps.
+Response Routes::cancel_study(const Call& c) {
+  const auto rec = existing_study(c.params[0]);
+  const bool cancelled = batches_.cancel(rec.id) == BatchRunner::Cancel::kCancelled;
+  store_.flush();
+  if (!cancelled)
+    throw HttpError{http::status::conflict, "Conflict",
+                    "study " + c.params[0] + " is " + store_.sweep(rec.id)->status +
+                        " and cannot be cancelled"};
+  return json_response(http::status::accepted,
+                       study_document(*store_.sweep(rec.id), store_, false));
+}
+
+// GET /api/studies/{id}/cases/{k}/scenario: case k as a scenario POST /api/runs flies to its row.
+Response Routes::get_study_case(const Call& c) {
+  const auto rec = existing_study(c.params[0]);
+  const json request = json::parse(rec.request_json, nullptr, false);
+  if (request.is_object() && request.value("imported", false))
+    throw HttpError{http::status::conflict, "Conflict",
+                    "study " + c.params[0] +
+                        " was imported: its document carries no scenario to fly its cases from"};
+  std::vector<api::FieldError> errors;
+  const auto study = read_study(request, errors);
+  if (!study)
+    throw HttpError{http::status::conflict, "Conflict",
+                    "study " + c.params[0] + "'s request no longer reads in this build"};
+  const std::string& k = c.params[1];
+  std::size_t index = 0;
+  const auto [end, ec] = std::from_chars(k.data(), k.data() + k.size(), index);
+  if (k.empty() || ec != std::errc{} || end != k.data() + k.size() || index >= study->cases)
+    not_found("no case " + c.params[1] + ": the study has " + std::to_string(study->cases));
+  return json_response(http::status::ok, api::case_scenario(*study, index));
+}
+
+}  // namespace lass::server
