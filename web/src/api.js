@@ -50,6 +50,11 @@ export const api = {
   submitSweep: (body) => request("POST", "/api/sweeps", { body }),
   sweep: (id) => request("GET", `/api/sweeps/${id}`),
   cancelSweep: (id) => request("POST", `/api/sweeps/${id}/cancel`),
+  submitStudy: (body) => request("POST", "/api/studies", { body }),
+  studies: () => request("GET", "/api/studies?limit=20"),
+  study: (id) => request("GET", `/api/studies/${id}`),
+  cancelStudy: (id) => request("POST", `/api/studies/${id}/cancel`),
+  studyCase: (id, k) => request("GET", `/api/studies/${id}/cases/${k}/scenario`),
   // Every sample of a run (pages of 10000), only the given keys.
   async samples(id, fields) {
     const out = [];

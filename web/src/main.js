@@ -1,5 +1,5 @@
 // The LASS dashboard: a single page routed on the client (/new, /runs/{id}, /archive,
-// /overlay?ids=, /sweeps, /sweeps/{id}), served by `lass serve` from web/ (the server answers
+// /overlay?ids=, /sweeps, /sweeps/{id}, /studies, /studies/{id}), served by `lass serve` from web/ (the server answers
 // index.html for these).
 import "./style.css";
 import { api } from "./api.js";
@@ -7,6 +7,7 @@ import { archiveView } from "./archive.js";
 import { el } from "./format.js";
 import { newRunView } from "./newrun.js";
 import { overlayView, runView } from "./runview.js";
+import { studyFormView, studyView } from "./study.js";
 import { sweepFormView, sweepView } from "./sweep.js";
 
 const app = document.getElementById("app");
@@ -52,6 +53,16 @@ async function route() {
       const d = await sweepView(view, Number(m[1]), navigate);
       if (mine === generation) dispose = d;
       else d();
+    } else if ((m = /^\/studies\/(\d+)$/.exec(path))) {
+      nav = "studies";
+      document.title = `LASS — study ${m[1]}`;
+      const d = await studyView(view, Number(m[1]), navigate);
+      if (mine === generation) dispose = d;
+      else d();
+    } else if (path === "/studies") {
+      nav = "studies";
+      document.title = "LASS — Monte Carlo study";
+      await studyFormView(view, navigate);
     } else if (path === "/sweeps") {
       nav = "sweeps";
       document.title = "LASS — abort sweep";

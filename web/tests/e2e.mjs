@@ -455,8 +455,52 @@ async function main() {
     check(refused.state === "refused" && /powered flight/.test(refused.text) && (await page.isDisabled("#abort-btn")), `ABORT after insertion refused with the server's text (${refused.text})`);
   }
 
+  // 9. A Monte Carlo study from the Studies view: abort-launch-site with 8 dispersed cases forked
+  // at 100-250 s every 50 s: P(success) per abort time with its 90 % band, the histograms, the
+  // failed flights listed; a failed flight (or case 0) flies with one click as a run of that case.
+  {
+    check(!!openapi.paths?.["/api/studies/{id}/cases/{k}/scenario"]?.get, "GET /api/studies/{id}/cases/{k}/scenario in the OpenAPI document");
+    await page.click("nav a[data-nav=studies]");
+    await page.waitForURL(/\/studies$/);
+    await page.waitForSelector("#study-scenario option[value=abort-launch-site]", { state: "attached" });
+    await page.selectOption("#study-scenario", "abort-launch-site");
+    await page.fill("#study-dispersions", JSON.stringify({ seed: 3, cases: 8, parameters: [
+      { path: "/scenario/launch/azimuth_deg", distribution: "normal", sigma_fraction: 0.01 }] }));
+    await page.check("#study-aborts");
+    await page.fill("#study-from_s", "100");
+    await page.fill("#study-to_s", "250");
+    await page.fill("#study-step_s", "50");
+    await page.fill("#study-label", "e2e study");
+    await page.click("#submit-study");
+    await page.waitForURL(/\/studies\/\d+$/);
+    const studyId = Number(/\/studies\/(\d+)$/.exec(page.url())[1]);
+    await page.waitForSelector("[data-testid=study-status][data-status=completed]", { timeout: STEP });
+    const served = (await getJson(`/api/studies/${studyId}`)).document;
+    const dots = await page.$$eval("[data-testid=study-p-chart] circle", (cs) => cs.map((c) => Number(c.dataset.abortTime)));
+    check(dots.join() === "100,150,200,250" && served.by_abort_time.length === 4,
+      `study ${studyId}: P(success) at each of the 4 abort times with its 90 % band (${dots.join(", ")})`);
+    const pText = await page.textContent("[data-testid=study-p-success]");
+    check(pText.includes(served.summary.p_success.toFixed(3)), `the overall P(success) shown (${pText.trim().slice(0, 60)})`);
+    const hist = await page.$$eval("[data-histogram]", (fs) => fs.map((f) => f.dataset.histogram));
+    check(hist.includes("Peak dynamic pressure") && hist.includes("Peak q·α") && hist.includes("Peak load"), `histograms of the figures (${hist.join(", ")})`);
+    const failedRows = served.rows.filter((r) => !r.success);
+    const listed = await page.$$eval("[data-testid=study-failures] tbody tr", (rs) => rs.length);
+    check(listed === Math.min(200, failedRows.length), `the ${failedRows.length} failed flights listed`);
+    await page.waitForTimeout(300);
+    await shot(page, "study");  // docs/img/dashboard-study.png (scripts/make_figures)
+    const row = failedRows[0] || served.rows[0];
+    if (failedRows.length) await page.click(`[data-testid=study-failures] .fly-case >> nth=0`);
+    else await page.click("#fly-any-case");
+    await page.waitForURL(/\/runs\/\d+$/, { timeout: STEP });
+    await page.waitForSelector("[data-testid=outcome][data-status]", { timeout: STEP });
+    const flownCase = (await getJson(`/api/runs/${/\/runs\/(\d+)$/.exec(page.url())[1]}`)).scenario;
+    check(flownCase.launch.azimuth_deg === row.inputs["/scenario/launch/azimuth_deg"] && (!failedRows.length || flownCase.abort.time_s === row.abort_time_s),
+      `a case flies with one click: run of case ${row.case} (azimuth ${flownCase.launch.azimuth_deg} deg, abort ${flownCase.abort.time_s} s)`);
+  }
+
   // 7. Only endpoints of api/openapi.json; no console errors.
-  const allowed = [/^GET \/api\/health$/, /^GET \/api\/parameters$/, /^GET \/api\/scenarios(\/[\w-]+)?$/, /^(GET|POST) \/api\/runs$/, /^(GET|DELETE) \/api\/runs\/\d+$/, /^GET \/api\/runs\/\d+\/(samples|events|telemetry)$/, /^POST \/api\/runs\/\d+\/(cancel|abort)$/, /^POST \/api\/sweeps$/, /^GET \/api\/sweeps\/\d+$/, /^POST \/api\/sweeps\/\d+\/cancel$/];
+  const allowed = [/^GET \/api\/health$/, /^GET \/api\/parameters$/, /^GET \/api\/scenarios(\/[\w-]+)?$/, /^(GET|POST) \/api\/runs$/, /^(GET|DELETE) \/api\/runs\/\d+$/, /^GET \/api\/runs\/\d+\/(samples|events|telemetry)$/, /^POST \/api\/runs\/\d+\/(cancel|abort)$/, /^POST \/api\/sweeps$/, /^GET \/api\/sweeps\/\d+$/, /^POST \/api\/sweeps\/\d+\/cancel$/,
+    /^(GET|POST) \/api\/studies$/, /^GET \/api\/studies\/\d+$/, /^POST \/api\/studies\/\d+\/cancel$/, /^GET \/api\/studies\/\d+\/cases\/\d+\/scenario$/];
   const stray = apiCalls.filter((c) => !allowed.some((re) => re.test(c)));
   check(stray.length === 0, `only documented endpoints called (${new Set(apiCalls).size} distinct; stray: ${stray.join(", ") || "none"})`);
   check(consoleErrors.length === 0, `no console errors (${consoleErrors.join(" | ") || "none"})`);
