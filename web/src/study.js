@@ -173,7 +173,7 @@ export async function studyView(root, id, navigate) {
     const failures = el("section", { class: "panel", "aria-label": "Failed cases" },
       el("h2", {}, `Failed flights (${failed.length}) `, el("small", { text: doc.imported ? "imported: no scenario to fly them from" : "click one to fly it" })),
       el("div", { class: "actions" }, anyCase, flyAny),
-      failed.length ? el("table", { class: "runs", "data-testid": "study-failures" },
+      failed.length ? el("div", { class: "study-failures" }, el("table", { class: "runs", "data-testid": "study-failures" },
         el("thead", {}, el("tr", {}, ["Case", "Abort at", "Outcome", "Why", ""].map((h) => el("th", { text: h })))),
         el("tbody", {}, failed.slice(0, 200).map((r) => {
           const b = el("button", { type: "button", class: "btn fly-case", "data-case": r.case, disabled: doc.imported || undefined }, "Fly");
@@ -183,7 +183,7 @@ export async function studyView(root, id, navigate) {
             el("td", { text: r.outcome || r.status }),
             el("td", { class: "reason", text: r.outcome_reason || r.termination_reason || "" }),
             el("td", {}, b));
-        }))) : el("p", { class: "muted", text: "none" }));
+        })))) : el("p", { class: "muted", text: "none" }));
     const histograms = el("div", { class: "charts study-histograms" },
       FIGURES.map(([key, name, unit, digits]) => histogram(name, unit, digits, rows.map((r) => r[key]), s.percentiles?.[key])).filter(Boolean));
     body.replaceChildren(el("div", { class: "sweep-top" }, p, failures), histograms);

@@ -486,8 +486,10 @@ async function main() {
     const failedRows = served.rows.filter((r) => !r.success);
     const listed = await page.$$eval("[data-testid=study-failures] tbody tr", (rs) => rs.length);
     check(listed === Math.min(200, failedRows.length), `the ${failedRows.length} failed flights listed`);
+    await page.setViewportSize({ width: 1280, height: 1100 });
     await page.waitForTimeout(300);
     await shot(page, "study");  // docs/img/dashboard-study.png (scripts/make_figures)
+    await page.setViewportSize({ width: 1280, height: 800 });
     const row = failedRows[0] || served.rows[0];
     if (failedRows.length) await page.click(`[data-testid=study-failures] .fly-case >> nth=0`);
     else await page.click("#fly-any-case");
