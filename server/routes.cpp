@@ -105,20 +105,24 @@ Response Routes::route(const Request& req, const std::string& client) const {
   return r.handler(Call{req, *t, params, client});
 }
 
+// The service reads no files named by a client: a scenario's `vehicle_file` would let a request
+// probe the server's file system (the parse error quotes what it read) or block a thread on a
+// FIFO. Over HTTP the built-in data set is flown; `lass run` reads vehicle files.
+bool no_vehicle_file(const json& scenario, std::vector<api::FieldError>& errors) {
+  if (!scenario.is_object() || !scenario.contains("vehicle_file") ||
+      (scenario["vehicle_file"].is_string() &&
+       scenario["vehicle_file"].get_ref<const std::string&>().empty()))
+    return true;
+  errors.push_back({"/scenario/vehicle_file",
+                    "must be empty over HTTP: the service flies the built-in vehicle data set "
+                    "(vehicle files are read by the command line, lass run)"});
+  return false;
+}
+
 std::optional<api::LoadedScenario> request_scenario(api::JsonReader& body,
                                                     std::vector<api::FieldError>& errors) {
   const json scenario = api::read_scenario(body);
-  // The service reads no files named by a client: a scenario's `vehicle_file` would let a request
-  // probe the server's file system (the parse error quotes what it read) or block a thread on a
-  // FIFO. Over HTTP the built-in data set is flown; `lass run` reads vehicle files.
-  if (scenario.is_object() && scenario.contains("vehicle_file") &&
-      !(scenario["vehicle_file"].is_string() &&
-        scenario["vehicle_file"].get_ref<const std::string&>().empty())) {
-    errors.push_back({"/scenario/vehicle_file",
-                      "must be empty over HTTP: the service flies the built-in vehicle data set "
-                      "(vehicle files are read by the command line, lass run)"});
-    return std::nullopt;
-  }
+  if (!no_vehicle_file(scenario, errors)) return std::nullopt;
   try {
     return api::scenario_from_json(scenario, "scenario");
   } catch (const api::ValidationError& e) {

@@ -120,6 +120,9 @@ class Routes {
 // errors appended under /scenario; nullopt when invalid. Over HTTP no vehicle file is read.
 std::optional<api::LoadedScenario> request_scenario(api::JsonReader& body,
                                                     std::vector<api::FieldError>& errors);
+// False, with an error at /scenario/vehicle_file, when a request's scenario names a vehicle file
+// (the service reads no files named by a client).
+bool no_vehicle_file(const nlohmann::json& scenario, std::vector<api::FieldError>& errors);
 // FieldErrors as the [{path, message}] of a problem document.
 nlohmann::json problem_errors(const std::vector<api::FieldError>& errors);
 

@@ -3,6 +3,7 @@
 // (`lass montecarlo --mpi` on a cluster), list, one study's document, cancel, and any case as a
 // flyable scenario (the dashboard's "fly this case").
 #include <charconv>
+#include <cmath>
 
 #include "api/errors.h"
 #include "api/limits.h"
@@ -38,10 +39,14 @@ std::optional<api::MonteCarloStudy> read_study(const json& doc,
   api::JsonReader body(doc, "", errors);
   api::StudyOverrides overrides;
   if (body.has("cases")) {
+    const std::size_t before = errors.size();
     const double n = body.in_range("cases", 1, api::kWorkLimits.study_flights);
-    if (n != static_cast<double>(static_cast<std::size_t>(n)))
-      body.fail("cases", exact(n) + ": a whole number of cases");
-    overrides.cases = static_cast<std::size_t>(n);
+    if (errors.size() == before) {  // a number within the range: also whole
+      if (n != std::floor(n))
+        body.fail("cases", exact(n) + ": a whole number of cases");
+      else
+        overrides.cases = static_cast<std::size_t>(n);
+    }
   }
   if (body.has("seed")) {
     const json& seed = body.raw("seed");
@@ -61,13 +66,7 @@ std::optional<api::MonteCarloStudy> read_study(const json& doc,
   if (label) *label = l;
   const json scenario = api::read_scenario(body);
   body.finish();
-  // As for runs (routes.cpp, request_scenario): the service reads no files named by a client.
-  if (scenario.is_object() && scenario.contains("vehicle_file") &&
-      !(scenario["vehicle_file"].is_string() &&
-        scenario["vehicle_file"].get_ref<const std::string&>().empty()))
-    errors.push_back({"/scenario/vehicle_file",
-                      "must be empty over HTTP: the service flies the built-in vehicle data set"});
-  if (!errors.empty()) return std::nullopt;
+  if (!no_vehicle_file(scenario, errors) || !errors.empty()) return std::nullopt;
   try {
     api::MonteCarloStudy study = api::study_from_json(scenario, "scenario", overrides);
     const double flights =
