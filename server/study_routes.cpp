@@ -2,6 +2,7 @@
 // the sweeps and stored beside them (kind "study"): submit, import a document made elsewhere
 // (`lass montecarlo --mpi` on a cluster), list, one study's document, cancel, and any case as a
 // flyable scenario (the dashboard's "fly this case").
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 
@@ -69,12 +70,12 @@ std::optional<api::MonteCarloStudy> read_study(const json& doc,
   if (!no_vehicle_file(scenario, errors) || !errors.empty()) return std::nullopt;
   try {
     api::MonteCarloStudy study = api::study_from_json(scenario, "scenario", overrides);
-    const double flights =
-        static_cast<double>(study.cases) *
-        static_cast<double>(std::max<std::size_t>(1, study.abort_times_s.size()));
+    const std::size_t cases = study.base.dispersions.cases;
+    const double flights = static_cast<double>(cases) * static_cast<double>(std::max<std::size_t>(
+                                                            1, study.abort_times_s.size()));
     if (flights > api::kWorkLimits.study_flights) {
       errors.push_back(
-          {"/cases", std::to_string(study.cases) + " cases x " +
+          {"/cases", std::to_string(cases) + " cases x " +
                          std::to_string(study.abort_times_s.size()) + " abort times = " +
                          std::to_string(static_cast<std::size_t>(flights)) + " flights: at most " +
                          std::to_string(static_cast<std::size_t>(api::kWorkLimits.study_flights)) +
@@ -90,24 +91,6 @@ std::optional<api::MonteCarloStudy> read_study(const json& doc,
           {names.count(fe.path) ? names.at(fe.path) : "/scenario" + fe.path, fe.message});
   }
   return std::nullopt;
-}
-
-// The rows a study cut short by a crash stored as it flew (one JSON array per case, by case
-// index), as a stopped study's document gives them: the consecutive cases from the first.
-json partial_document(const storage::SweepRecord& rec, storage::Store& store) {
-  std::vector<api::FieldError> errors;
-  const auto study = read_study(json::parse(rec.request_json, nullptr, false), errors);
-  if (!study) return nullptr;
-  api::MonteCarloResult partial;
-  partial.complete = false;
-  std::int64_t expected = 0;
-  for (const auto& [idx, data] : store.sweep_rows(rec.id)) {
-    if (idx != expected++) break;  // cases past a gap were flown out of order: left out
-    for (const auto& row : json::parse(data, nullptr, false))
-      partial.rows.push_back(api::montecarlo_row_from_json(*study, row));
-    ++partial.cases_done;
-  }
-  return api::montecarlo_to_json(*study, partial);
 }
 
 }  // namespace
@@ -128,7 +111,7 @@ namespace {
 
 // A study's resource: its state, and with `full` its request and its `lass montecarlo`
 // document (null until it has one).
-json study_document(const storage::SweepRecord& r, storage::Store& store, bool full) {
+json study_document(const storage::SweepRecord& r, bool full) {
   const std::string self = "/api/studies/" + std::to_string(r.id);
   const json request = json::parse(r.request_json, nullptr, false);
   json doc{{"id", r.id},
@@ -146,8 +129,6 @@ json study_document(const storage::SweepRecord& r, storage::Store& store, bool f
   doc["request"] = request;
   if (!r.result_json.empty())
     doc["document"] = json::parse(r.result_json, nullptr, false);
-  else if (r.status == "interrupted")
-    doc["document"] = partial_document(r, store);
   else
     doc["document"] = nullptr;
   return doc;
@@ -177,15 +158,9 @@ Response Routes::post_study(const Call& c) {
     api::MonteCarloControl control;
     control.stop = sink.stop;
     control.on_progress = [&](std::size_t done, std::size_t total) { sink.progress(done, total); };
-    control.on_case = [&](const std::vector<api::MonteCarloRow>& rows) {
-      if (rows.empty()) return;
-      json out = json::array();
-      for (const auto& row : rows) out.push_back(api::montecarlo_row_to_json(study, row));
-      sink.row(static_cast<std::int64_t>(rows.front().case_index), out.dump());
-    };
     const api::MonteCarloResult r = api::run_montecarlo(study, sink.jobs, control);
-    return BatchRunner::Flown{api::montecarlo_to_json(study, r).dump(), r.cases_done, study.cases,
-                              r.complete};
+    return BatchRunner::Flown{api::montecarlo_to_json(study, r).dump(), r.cases_done,
+                              study.base.dispersions.cases, r.complete};
   };
   if (!batches_.submit({id, "study", std::move(work)})) {
     store_.update_sweep(id, "failed", 0.0, "", "the queue of sweeps and studies was full");
@@ -195,7 +170,7 @@ Response Routes::post_study(const Call& c) {
     return r;
   }
   store_.flush();
-  json body = study_document(*store_.sweep(id), store_, false);
+  json body = study_document(*store_.sweep(id), false);
   body["status"] = "queued";  // as accepted, whatever the runner has done since
   body["started_at"] = nullptr;
   body["progress"]["fraction"] = 0.0;
@@ -235,8 +210,7 @@ Response Routes::import_study(const Call& c) {
   const std::int64_t id = store_.create_sweep(label, request.dump(), api::code_version(), "study");
   store_.update_sweep(id, "completed", 1.0, doc.dump());
   store_.flush();
-  Response r =
-      json_response(http::status::created, study_document(*store_.sweep(id), store_, false));
+  Response r = json_response(http::status::created, study_document(*store_.sweep(id), false));
   r.set(http::field::location, "/api/studies/" + std::to_string(id));
   return r;
 }
@@ -256,12 +230,12 @@ Response Routes::list_studies(const Call& c) {
     next = make_cursor("before", recs.back().id);
   }
   json list = json::array();
-  for (const auto& r : recs) list.push_back(study_document(r, store_, false));
+  for (const auto& r : recs) list.push_back(study_document(r, false));
   return json_response(http::status::ok, {{"studies", list}, {"next", next}});
 }
 
 Response Routes::get_study(const Call& c) {
-  return json_response(http::status::ok, study_document(existing_study(c.params[0]), store_, true));
+  return json_response(http::status::ok, study_document(existing_study(c.params[0]), true));
 }
 
 // POST /api/studies/{id}/cancel, as for sweeps.
@@ -273,8 +247,7 @@ Response Routes::cancel_study(const Call& c) {
     throw HttpError{http::status::conflict, "Conflict",
                     "study " + c.params[0] + " is " + store_.sweep(rec.id)->status +
                         " and cannot be cancelled"};
-  return json_response(http::status::accepted,
-                       study_document(*store_.sweep(rec.id), store_, false));
+  return json_response(http::status::accepted, study_document(*store_.sweep(rec.id), false));
 }
 
 // GET /api/studies/{id}/cases/{k}/scenario: case k as a scenario POST /api/runs flies to its row.
@@ -291,11 +264,28 @@ Response Routes::get_study_case(const Call& c) {
     throw HttpError{http::status::conflict, "Conflict",
                     "study " + c.params[0] + "'s request no longer reads in this build"};
   const std::string& k = c.params[1];
+  const std::size_t cases = study->base.dispersions.cases;
   std::size_t index = 0;
   const auto [end, ec] = std::from_chars(k.data(), k.data() + k.size(), index);
-  if (k.empty() || ec != std::errc{} || end != k.data() + k.size() || index >= study->cases)
-    not_found("no case " + c.params[1] + ": the study has " + std::to_string(study->cases));
-  return json_response(http::status::ok, api::case_scenario(*study, index));
+  if (k.empty() || ec != std::errc{} || end != k.data() + k.size() || index >= cases)
+    not_found("no case " + k + ": the study has " + std::to_string(cases));
+  // ?abort_time_s=T: the abort row of that time (one of the study's abort times).
+  only_query(c.target, {"abort_time_s"});
+  std::optional<double> abort_time_s;
+  if (auto it = c.target.query.find("abort_time_s"); it != c.target.query.end()) {
+    const std::string& t = it->second;
+    double v = 0;
+    const auto [tend, tec] = std::from_chars(t.data(), t.data() + t.size(), v);
+    const auto& times = study->abort_times_s;
+    if (t.empty() || tec != std::errc{} || tend != t.data() + t.size() ||
+        std::find(times.begin(), times.end(), v) == times.end())
+      bad_request("not an abort time of the study",
+                  json::array({{{"path", "?abort_time_s"},
+                                {"message", "\"" + t + "\": one of the study's " +
+                                                std::to_string(times.size()) + " abort times"}}}));
+    abort_time_s = v;
+  }
+  return json_response(http::status::ok, api::case_scenario(*study, index, abort_time_s));
 }
 
 }  // namespace lass::server

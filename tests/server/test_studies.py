@@ -64,6 +64,17 @@ def test_a_study_runs_in_the_background_and_matches_the_cli(server, tmp_path):
     assert json.dumps(mc, sort_keys=True) == json.dumps(expected, sort_keys=True)
     listed = check(server.get("/api/studies"), "/api/studies", "GET", 200)
     assert [s["id"] for s in listed["studies"]] == [created["id"]] and listed["next"] is None
+    # An abort row flies as a run of its case aborted at its time, to the row's outcome.
+    row = next(r for r in mc["rows"] if r["abort_time_s"] == 115)
+    scenario = check(server.get(f"/api/studies/{created['id']}/cases/{row['case']}/scenario",
+                                params={"abort_time_s": "115"}),
+                     "/api/studies/{id}/cases/{k}/scenario", "GET", 200)
+    assert scenario["abort"]["enabled"] is True and scenario["abort"]["time_s"] == 115
+    run = check(server.post("/api/runs", {"scenario": scenario}), "/api/runs", "POST", 201)
+    abort = server.wait_run(run["id"])["result"]["abort"]
+    assert (abort["outcome"], abort["mode_flown"]) == (row["outcome"], row["mode_flown"])
+    check(server.get(f"/api/studies/{created['id']}/cases/0/scenario", params={"abort_time_s": "116"}),
+          "/api/studies/{id}/cases/{k}/scenario", "GET", 400)
     # Not a sweep: the two share a table, not their resources.
     check(server.get(f"/api/sweeps/{created['id']}"), "/api/sweeps/{id}", "GET", 404)
 
@@ -177,16 +188,12 @@ def test_sigterm_during_a_study_and_a_queued_one_read_interrupted_after_restart(
     assert doc["error"] == "the server stopped before the study started"
 
 
-def test_kill_9_during_a_study_keeps_its_cases_flown(start_server):
+def test_kill_9_during_a_study_reads_interrupted(start_server):
     s = start_server("--workers", "2")
     sid = check(s.post("/api/studies", LONG), "/api/studies", "POST", 202)["id"]
-    wait_study(s, sid, lambda d: moving(d) and d["progress"]["fraction"] > 0.001)
-    time.sleep(0.6)  # more than a batch interval: some rows are committed
+    wait_study(s, sid, moving)
     s.stop(sig=signal.SIGKILL)
     again = start_server("--workers", "2", db=s.db)
     doc = check(again.get(f"/api/studies/{sid}"), "/api/studies/{id}", "GET", 200)
-    assert doc["status"] == "interrupted"
+    assert doc["status"] == "interrupted" and doc["document"] is None
     assert doc["error"] == "the server stopped during the study"
-    rows = doc["document"]["rows"]
-    assert rows and [r["case"] for r in rows] == list(range(len(rows)))
-    assert doc["document"]["summary"]["cases"] == len(rows)

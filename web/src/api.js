@@ -54,7 +54,9 @@ export const api = {
   studies: () => request("GET", "/api/studies?limit=20"),
   study: (id) => request("GET", `/api/studies/${id}`),
   cancelStudy: (id) => request("POST", `/api/studies/${id}/cancel`),
-  studyCase: (id, k) => request("GET", `/api/studies/${id}/cases/${k}/scenario`),
+  // Case k as a scenario; with an abort time, that abort row's (the abort enabled at it).
+  studyCase: (id, k, abortTime) =>
+    request("GET", `/api/studies/${id}/cases/${k}/scenario${abortTime != null ? `?abort_time_s=${abortTime}` : ""}`),
   // Every sample of a run (pages of 10000), only the given keys.
   async samples(id, fields) {
     const out = [];

@@ -3,7 +3,7 @@
 // then read it: P(success) with its two-sided 90 % Clopper-Pearson band (per abort time, or one
 // for a launch-only study), histograms of the figures over the flights, and the failed cases.
 // A case flies with one click: its scenario (GET /api/studies/{id}/cases/{k}/scenario, for an
-// abort row with that abort time) becomes a new run (POST /api/runs).
+// abort row ?abort_time_s=T) becomes a new run (POST /api/runs).
 import { api } from "./api.js";
 import { el, fmt } from "./format.js";
 
@@ -145,8 +145,7 @@ export async function studyView(root, id, navigate) {
   async function fly(doc, row, button) {
     button.disabled = true;
     try {
-      const scenario = await api.studyCase(id, row.case);
-      if (row.abort_time_s != null) scenario.abort = { ...scenario.abort, enabled: true, time_s: row.abort_time_s };
+      const scenario = await api.studyCase(id, row.case, row.abort_time_s);
       const at = row.abort_time_s != null ? ` abort ${fmt(row.abort_time_s, 1)} s` : "";
       const run = await api.submit({ scenario, realtime_factor: 0, label: `study ${doc.id} case ${row.case}${at}` });
       navigate(`/runs/${run.id}`);
