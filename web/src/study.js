@@ -185,7 +185,7 @@ export async function studyView(root, id, navigate) {
         })))) : el("p", { class: "muted", text: "none" }));
     const histograms = el("div", { class: "charts study-histograms" },
       FIGURES.map(([key, name, unit, digits]) => histogram(name, unit, digits, rows.map((r) => r[key]), s.percentiles?.[key])).filter(Boolean));
-    body.replaceChildren(el("div", { class: "sweep-top" }, p, failures), histograms);
+    body.replaceChildren(el("div", { class: "study-top" }, p, failures), histograms);
   }
 
   async function poll() {
