@@ -48,14 +48,34 @@ struct GroupSums {
   double sum_d = 0, sum_z = 0;             // over all engines
 };
 
+// sin and cos of a gimbal angle. Within a quarter radian (the gimbal limits are ~0.17 rad) by
+// their Taylor series through x^11 and x^12 (the first term left out is below 1e-17 of the
+// value, so the result is within an ulp or two of libm's), which costs a fifth of a libm call;
+// beyond it, libm. Newton's residual needs accurate values; the Jacobian would not.
+inline void gimbal_sin_cos(double x, double& s, double& c) {
+  if (!(std::abs(x) <= 0.25)) {
+    s = std::sin(x);
+    c = std::cos(x);
+    return;
+  }
+  const double z = x * x;
+  s = x + x * z *
+              (-1.0 / 6 +
+               z * (1.0 / 120 + z * (-1.0 / 5040 + z * (1.0 / 362880 + z * (-1.0 / 39916800)))));
+  c = 1 + z * (-0.5 + z * (1.0 / 24 +
+                           z * (-1.0 / 720 +
+                                z * (1.0 / 40320 + z * (-1.0 / 3628800 + z * (1.0 / 479001600))))));
+}
+
 // Newton's method on the three moment equations of the header (the pitch of group g is
 // bP + s bR). Returns the iterations taken, 0 when it did not converge.
 int solve_newton(const GroupSums& g, const Eigen::Vector3d& m, const GimbalOptions& o, double& bp,
                  double& by, double& br) {
   for (int k = 1; k <= o.newton_iterations; ++k) {
-    const double sp = std::sin(bp), cp = std::cos(bp);
-    const double sy = std::sin(by), cy = std::cos(by);
-    const double sr = std::sin(br), cr = std::cos(br);
+    double sp, cp, sy, cy, sr, cr;
+    gimbal_sin_cos(bp, sp, cp);
+    gimbal_sin_cos(by, sy, cy);
+    gimbal_sin_cos(br, sr, cr);
     // sin and cos of bP - bR, bP, bP + bR by the angle sums.
     const double sn[3] = {sp * cr - cp * sr, sp, sp * cr + cp * sr};
     const double cs[3] = {cp * cr + sp * sr, cp, cp * cr - sp * sr};
@@ -84,8 +104,9 @@ int solve_newton(const GroupSums& g, const Eigen::Vector3d& m, const GimbalOptio
     const Eigen::Vector3d c0 = jac.col(1).cross(jac.col(2)), c1 = jac.col(2).cross(jac.col(0)),
                           c2 = jac.col(0).cross(jac.col(1));
     const double det = jac.col(0).dot(c0);
-    // Singular against the columns' scale (|det| = product of the norms for orthogonal ones).
-    if (!(std::abs(det) > 1e-12 * jac.col(0).norm() * c0.norm())) return 0;
+    // Singular against the columns' scale (|det| = product of the norms for orthogonal ones),
+    // compared squared: no square roots.
+    if (!(det * det > 1e-24 * jac.col(0).squaredNorm() * c0.squaredNorm())) return 0;
     const Eigen::Vector3d step =
         Eigen::Vector3d(c0.dot(residual), c1.dot(residual), c2.dot(residual)) / det;
     bp -= step.x();
@@ -116,7 +137,9 @@ GimbalSolution solve_gimbals(const EngineSet& engines, std::span<const double> t
   out.count = n;
   std::array<Arm, kMaxEngines> arm;
   double total = 0, sum_d = 0, sum_z = 0;
-  GroupSums g;
+  // The roll-sign groups' sums, accumulated without indexing by the sign (which would chain
+  // every engine's additions through memory): over all engines, weighted by s, and by |s|.
+  double ty = 0, tz = 0, ty_s = 0, tz_s = 0, td_s = 0, ty_a = 0, tz_a = 0, td_a = 0;
   for (int i = 0; i < n; ++i) {
     const Eigen::Vector3d& p = engines.positions_ft[static_cast<std::size_t>(i)];
     Arm& a = arm[static_cast<std::size_t>(i)];
@@ -125,14 +148,24 @@ GimbalSolution solve_gimbals(const EngineSet& engines, std::span<const double> t
     a.y = p.y() - cg_ft.y();
     a.z = p.z() - cg_ft.z();
     a.s = roll_sign(p);
+    const double s = a.s, abs_s = s * s;
+    const double t_d = a.t * a.d, t_y = a.t * a.y, t_z = a.t * a.z;
     total += a.t;
-    sum_d += a.t * a.d;
-    sum_z += a.t * a.z;
-    const auto k = static_cast<std::size_t>(a.s + 1);
-    g.ty[k] += a.t * a.y;
-    g.tz[k] += a.t * a.z;
-    g.td[k] += a.t * a.d;
+    sum_d += t_d;
+    sum_z += t_z;
+    ty += t_y;
+    tz += t_z;
+    ty_s += s * t_y;
+    tz_s += s * t_z;
+    td_s += s * t_d;
+    ty_a += abs_s * t_y;
+    tz_a += abs_s * t_z;
+    td_a += abs_s * t_d;
   }
+  GroupSums g;  // group g = s + 1: s = +1 takes (|s| + s) / 2, s = -1 (|s| - s) / 2, s = 0 the rest
+  g.ty = {(ty_a - ty_s) / 2, ty - ty_a, (ty_a + ty_s) / 2};
+  g.tz = {(tz_a - tz_s) / 2, tz - tz_a, (tz_a + tz_s) / 2};
+  g.td = {(td_a - td_s) / 2, sum_d - td_a, (td_a + td_s) / 2};
   if (!(total > 0)) return out;
 
   double bp = 0, by = 0, br = 0;
