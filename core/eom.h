@@ -75,7 +75,9 @@ enum class Integrator { kSeed, kRk4 };
 class SeedIntegrator {
  public:
   // Advances `s` by dt from its derivative `d` at the start of the step.
-  void step(RigidBodyState& s, const RigidBodyDerivative& d, double dt);
+  // `trig`: euler_trig(s.euler) when the caller holds it (identical results).
+  void step(RigidBodyState& s, const RigidBodyDerivative& d, double dt,
+            const EulerTrig* trig = nullptr);
   void reset() { primed_ = false; }
   // Whether the past values are set, i.e. step() no longer reads d.euler_rates.
   bool primed() const { return primed_; }

@@ -54,7 +54,8 @@ Environment environment(const FlightContext& c, const FlightState& s, const Rigi
   AeroInput ai;
   ai.position_platform_ft = x.position_ft;
   ai.velocity_platform_fps = x.velocity_fps;
-  ai.body_from_platform = platform_to_body(x.euler);
+  en.euler_trig = euler_trig(x.euler);
+  ai.body_from_platform = platform_to_body_from_trig(en.euler_trig);
   ai.earth_rate_platform_rad_s = c.init.w_ep;
   ai.body_rates_rad_s = x.body_rates_rad_s;
   ai.altitude_ft = en.altitude_ft;
@@ -85,12 +86,12 @@ void integrate(const FlightContext& c, const FlightState& s, RigidBodyState& x,
   if (c.sc.integrator == Integrator::kSeed) {
     // EB from the environment when it was evaluated at this attitude (always, in practice);
     // the Euler rates of the derivative only for the integrator's first step.
+    const bool at_en = same_bits(x.euler, en.euler);
     const RigidBodyDerivative d =
-        same_bits(x.euler, en.euler)
-            ? rigid_body_derivative(x, loads_at(en), s.mass_slug, en.mass, c.gravity,
-                                    en.body_to_platform, !integ.primed())
-            : rigid_body_derivative(x, loads_at(en), s.mass_slug, en.mass, c.gravity);
-    integ.step(x, d, dt);
+        at_en ? rigid_body_derivative(x, loads_at(en), s.mass_slug, en.mass, c.gravity,
+                                      en.body_to_platform, !integ.primed())
+              : rigid_body_derivative(x, loads_at(en), s.mass_slug, en.mass, c.gravity);
+    integ.step(x, d, dt, at_en ? &en.euler_trig : nullptr);
   } else {
     rk4_step(x, dt, s.mass_slug, en.mass, c.gravity,
              [&](const RigidBodyState& trial) { return loads_at(environment(c, s, trial)); });

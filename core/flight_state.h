@@ -44,6 +44,7 @@ struct Environment {
   // EB = C_bp^T at `euler`, the attitude this environment was evaluated at (AERO's C_bp, reused
   // by EOM at the same state instead of being rebuilt).
   EulerAngles euler;
+  EulerTrig euler_trig;  // of `euler`: also EOM's Euler rates at this state
   Eigen::Matrix3d body_to_platform = Eigen::Matrix3d::Identity();
 };
 

@@ -80,16 +80,26 @@ Eigen::Matrix3d earth_fixed_to_inertial(double rotation_rad_s, double time_s) {
   return rot3(-rotation_rad_s * time_s);
 }
 
+EulerTrig euler_trig(const EulerAngles& e) {
+  EulerTrig t;
+  t.st = std::sin(e.theta_rad), t.ct = std::cos(e.theta_rad);
+  t.sp = std::sin(e.psi_rad), t.cp = std::cos(e.psi_rad);
+  t.sf = std::sin(e.phi_rad), t.cf = std::cos(e.phi_rad);
+  return t;
+}
+
 Eigen::Matrix3d platform_to_body(const EulerAngles& e) {
+  return platform_to_body_from_trig(euler_trig(e));
+}
+
+Eigen::Matrix3d platform_to_body_from_trig(const EulerTrig& t) {
   // 5.4.1: pitch (about Y_P) first, then yaw about the new Z, then roll about body X. Body X in
   // platform is row 1: [cos psi cos theta, sin psi, -cos psi sin theta], so theta > 0 tilts the
   // nose from X_P toward -Z_P ("nose up" from the downrange-flying attitude theta = -pi/2), and
   // Table V's negative pitch angles pitch the vehicle over toward downrange +Z_P.
   // rot1(phi) rot3(psi) rot2(theta) multiplied out (the general 3x3 products cost as much as
   // the trigonometry, and this runs every minor cycle).
-  const double st = std::sin(e.theta_rad), ct = std::cos(e.theta_rad);
-  const double sp = std::sin(e.psi_rad), cp = std::cos(e.psi_rad);
-  const double sf = std::sin(e.phi_rad), cf = std::cos(e.phi_rad);
+  const double st = t.st, ct = t.ct, sp = t.sp, cp = t.cp, sf = t.sf, cf = t.cf;
   const double sp_ct = sp * ct, sp_st = sp * st;
   Eigen::Matrix3d m;
   m << cp * ct, sp, -cp * st,                               //
@@ -127,9 +137,12 @@ Eigen::Matrix3d euler_rate_matrix(const EulerAngles& e) {
 }
 
 EulerRates euler_rates(const EulerAngles& e, const Eigen::Vector3d& pqr) {
+  return euler_rates(e, euler_trig(e), pqr);
+}
+
+EulerRates euler_rates(const EulerAngles& e, const EulerTrig& t, const Eigen::Vector3d& pqr) {
   // Inverse of euler_rate_matrix; matches 5.4.3 term by term.
-  const double sf = std::sin(e.phi_rad), cf = std::cos(e.phi_rad);
-  const double cp = std::cos(e.psi_rad), tp = std::tan(e.psi_rad);
+  const double sf = t.sf, cf = t.cf, cp = t.cp, tp = std::tan(e.psi_rad);
   const double p = pqr.x(), q = pqr.y(), r = pqr.z();
   EulerRates d;
   d.theta_rad_s = (q * cf - r * sf) / cp;

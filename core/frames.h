@@ -54,8 +54,18 @@ struct EulerRates {
   double phi_rad_s = 0;
 };
 
+// sin and cos of the three Euler angles, formed once per attitude for C_bp and the Euler rates
+// (which then skip the libm calls they would repeat, with the same values).
+struct EulerTrig {
+  double st = 0, ct = 1;  // theta
+  double sp = 0, cp = 1;  // psi
+  double sf = 0, cf = 1;  // phi
+};
+EulerTrig euler_trig(const EulerAngles& e);
+
 // C_bp = rot1(phi) * rot3(psi) * rot2(theta): v_body = C_bp * v_platform.
 Eigen::Matrix3d platform_to_body(const EulerAngles& e);
+Eigen::Matrix3d platform_to_body_from_trig(const EulerTrig& t);  // the same, t = euler_trig(e)
 // EB(3,3) of 5.4.1: body -> platform, = C_bp^T; its columns are the body axes in platform.
 Eigen::Matrix3d body_to_platform(const EulerAngles& e);
 
@@ -73,6 +83,9 @@ Eigen::Matrix3d euler_rate_matrix(const EulerAngles& e);
 // 5.4.3: theta_dot = (Q cos phi - R sin phi) / cos psi, psi_dot = Q sin phi + R cos phi,
 // phi_dot = P - Q tan psi cos phi + R tan psi sin phi. Singular at psi = +-pi/2.
 EulerRates euler_rates(const EulerAngles& e, const Eigen::Vector3d& body_rates_rad_s);
+// The same with t = euler_trig(e) (identical results).
+EulerRates euler_rates(const EulerAngles& e, const EulerTrig& t,
+                       const Eigen::Vector3d& body_rates_rad_s);
 Eigen::Vector3d body_rates(const EulerAngles& e, const EulerRates& rates);
 
 // AUTOP1 (5.7.2): desired body-angle changes from Euler-angle differences at the current

@@ -73,6 +73,8 @@ ThrustSum total_thrust(const EngineSet& engines, double pressure_psf, const Eige
     double pitch = NAN, yaw = NAN;
     Eigen::Vector3d unit;
   } cache[2];
+  // The pairs differ in pitch only (one common yaw): its cos and sin are kept as well.
+  double yaw_of_trig = NAN, cy = 1, sy = 0;
   // Without engine factors every engine gives thrust_per_engine_lbf (x * 1.0 == x exactly).
   const bool all_running = command.engine_factor.empty();
   for (std::size_t i = 0; i < n; ++i) {
@@ -84,8 +86,11 @@ ThrustSum total_thrust(const EngineSet& engines, double pressure_psf, const Eige
                 : cache[1].pitch == bp && cache[1].yaw == by ? &cache[1]
                                                              : nullptr;
     if (!c) {
+      // gimbaled_thrust_body(1.0, bp, by) term for term (1.0 * x == x).
+      if (!(by == yaw_of_trig)) yaw_of_trig = by, cy = std::cos(by), sy = std::sin(by);
+      const double cp = std::cos(bp), sp = std::sin(bp);
       cache[1] = cache[0];
-      cache[0] = {bp, by, gimbaled_thrust_body(1.0, bp, by)};
+      cache[0] = {bp, by, Eigen::Vector3d(cp * cy, sy, -sp * cy)};
       c = &cache[0];
     }
     const Eigen::Vector3d f = t * c->unit;

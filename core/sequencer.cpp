@@ -494,7 +494,12 @@ class Fun {
       if (on_sample_ && *on_sample_) (*on_sample_)(smp);
       return;
     }
-    s_.result.samples.push_back(std::move(smp));
+    auto& kept = s_.result.samples;
+    // The whole flight's samples at once (bounded): no reallocation and copying as it grows.
+    const double expected = c_.sc.max_time_s / c_.sc.sample_interval_s + 2;
+    if (kept.capacity() == 0 && expected >= 1)  // false for NaN too
+      kept.reserve(static_cast<std::size_t>(std::min(expected, 4096.0)));
+    kept.push_back(std::move(smp));
     if (on_sample_ && *on_sample_) (*on_sample_)(s_.result.samples.back());
   }
 
