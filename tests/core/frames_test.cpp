@@ -196,6 +196,25 @@ TEST(Euler, ClosedFormIsTheRotationSequence) {
               1e-15);
 }
 
+TEST(Euler, SharedTrigonometryGivesTheSameBits) {
+  // environment() forms euler_trig once for C_bp and EOM's Euler rates: the results must be
+  // those of the functions of the angles, to the last bit (the reference outputs depend on it).
+  const EulerAngles angles[] = {{-1.2, 0.3, 2.9}, {0.7, -1.4, -0.2}, {-kPi / 2, 0, 0}, {}};
+  const Eigen::Vector3d w(0.013, -0.071, 0.0042);
+  for (const EulerAngles& e : angles) {
+    const EulerTrig t = euler_trig(e);
+    EXPECT_EQ(platform_to_body_from_trig(t), platform_to_body(e));
+    const EulerRates a = euler_rates(e, t, w), b = euler_rates(e, w);
+    EXPECT_EQ(a.theta_rad_s, b.theta_rad_s);
+    EXPECT_EQ(a.psi_rad_s, b.psi_rad_s);
+    EXPECT_EQ(a.phi_rad_s, b.phi_rad_s);
+  }
+  // The trigonometry given is really the one used.
+  EXPECT_NE(euler_rates(angles[0], EulerTrig{}, w).theta_rad_s,
+            euler_rates(angles[0], w).theta_rad_s);
+  EXPECT_NE(platform_to_body_from_trig(EulerTrig{}), platform_to_body(angles[0]));
+}
+
 TEST(Euler, PucExtractionFormulasOfSection593) {
   // sin psi = C(1,2), -tan theta = C(1,3)/C(1,1), -tan phi = C(3,2)/C(2,2), 1-based.
   const EulerAngles e{0.7, 0.4, -0.9};
