@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
+#include <stdexcept>
 
+#include "api/document_fields.h"
 #include "api/json_reader.h"
 #include "core/constants.h"
 
@@ -37,16 +39,33 @@ double standard_normal(std::uint64_t seed, std::uint64_t k, std::uint64_t p, std
   return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * kPi * u2);
 }
 
-// A member of a parameter object: a finite number, or absent.
-std::optional<double> member_number(const json& param, const char* key, const std::string& at,
-                                    std::vector<FieldError>& errors) {
-  if (!param.contains(key) || param[key].is_null()) return std::nullopt;
-  const json& v = param[key];
+// The scenario table's row of a member of the block.
+const FieldSpec& row(const std::string& path) {
+  for (const auto& f : launch_scenario_fields())
+    if (f.path == path) return f;
+  throw std::logic_error("no scenario field " + path);
+}
+
+// A number held to its table row, or the error at `at`.
+std::optional<double> checked(const json& v, const std::string& row_path, const std::string& at,
+                              std::vector<FieldError>& errors) {
   if (!v.is_number() || !std::isfinite(v.get<double>())) {
-    errors.push_back({at + "/" + key, short_value(v) + ": must be a finite number"});
+    errors.push_back({at, short_value(v) + ": must be a finite number"});
+    return std::nullopt;
+  }
+  const FieldSpec& f = row(row_path);
+  if (!in_range(f, v.get<double>())) {
+    errors.push_back({at, short_value(v) + ": " + range_message(f)});
     return std::nullopt;
   }
   return v.get<double>();
+}
+
+// A member of a parameter object: a number within its row's range, or absent.
+std::optional<double> member_number(const json& param, const char* key, const std::string& at,
+                                    std::vector<FieldError>& errors) {
+  if (!param.contains(key) || param[key].is_null()) return std::nullopt;
+  return checked(param[key], std::string("dispersions/parameters/") + key, at + "/" + key, errors);
 }
 
 }  // namespace
@@ -76,6 +95,9 @@ Dispersions read_dispersions(const json& block, const json& scenario, const json
     errors.push_back({"/dispersions", short_value(block) + ": must be an object"});
     return d;
   }
+  for (const auto& [key, value] : block.items())
+    if (key != "seed" && key != "cases" && key != "parameters")
+      errors.push_back({"/dispersions/" + key, short_value(value) + ": unknown field"});
   const json& seed = block.at("seed");
   if (!seed.is_number_integer() || seed.get<double>() < 0)
     errors.push_back({"/dispersions/seed", short_value(seed) + ": must be a whole number >= 0"});
@@ -102,7 +124,7 @@ Dispersions read_dispersions(const json& block, const json& scenario, const json
     for (const auto& [key, value] : p.items())
       if (key != "path" && key != "distribution" && key != "sigma" && key != "sigma_fraction" &&
           key != "truncate_sigma" && key != "low" && key != "high" && key != "values")
-        errors.push_back({at + "/" + key, "unknown field"});
+        errors.push_back({at + "/" + key, short_value(value) + ": unknown field"});
     DispersedParameter x;
     if (!p.contains("path") || !p["path"].is_string()) {
       errors.push_back({at + "/path", "required: a JSON pointer /scenario/... or /vehicle/..."});
@@ -156,10 +178,15 @@ Dispersions read_dispersions(const json& block, const json& scenario, const json
     } else if (dist == "choice") {
       x.distribution = DispersedParameter::Distribution::kChoice;
       const json values = p.value("values", json::array());
-      for (const json& v : values)
-        if (v.is_number() && std::isfinite(v.get<double>())) x.choices.push_back(v.get<double>());
-      if (x.choices.empty() || x.choices.size() != values.size())
+      const std::size_t before = errors.size();
+      if (!values.is_array() || values.empty())
         errors.push_back({at + "/values", "a choice needs a non-empty array of numbers"});
+      else
+        for (std::size_t i = 0; i < values.size(); ++i)
+          if (const auto v = checked(values[i], "dispersions/parameters/values",
+                                     at + "/values/" + std::to_string(i), errors))
+            x.choices.push_back(*v);
+      if (errors.size() != before) x.choices.clear();
     } else {
       errors.push_back({at + "/distribution", short_value(p.value("distribution", json())) +
                                                   ": must be one of normal, uniform, choice"});
@@ -195,11 +222,15 @@ void apply_vehicle_overrides(const json& overrides, json& vehicle,
   for (std::size_t i = 0; i < overrides.size(); ++i) {
     const std::string at = "/vehicle_overrides/" + std::to_string(i);
     const json& o = overrides[i];
-    if (!o.is_object() || !o.contains("path") || !o["path"].is_string() || !o.contains("value") ||
-        !o["value"].is_number()) {
+    if (!o.is_object() || !o.contains("path") || !o["path"].is_string() || !o.contains("value")) {
       errors.push_back({at, short_value(o) + ": must be {\"path\": pointer, \"value\": number}"});
       continue;
     }
+    for (const auto& [key, value] : o.items())
+      if (key != "path" && key != "value")
+        errors.push_back({at + "/" + key, short_value(value) + ": unknown field"});
+    const auto value = checked(o["value"], "vehicle_overrides/value", at + "/value", errors);
+    if (!value) continue;
     const std::string path = o["path"].get<std::string>();
     const json* v = dispersed_value("/vehicle" + path, json::object(), vehicle);
     if (!v) {
@@ -207,7 +238,7 @@ void apply_vehicle_overrides(const json& overrides, json& vehicle,
           {at + "/path", "\"" + path + "\": must name a number in the vehicle document"});
       continue;
     }
-    vehicle[json::json_pointer(path)] = o["value"].get<double>();
+    vehicle[json::json_pointer(path)] = *value;
   }
 }
 

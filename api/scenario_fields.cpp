@@ -40,6 +40,9 @@ constexpr double kMaxAltitudeFt = 1.0e6;
 constexpr double kMaxSpeedFps = 30000;
 constexpr double kMaxFit = 100;
 constexpr double kMaxRangeNmi = 10800;
+// A dispersed or overridden number: any value of the documents' fields (thrust 1e6 lbf, weights
+// 1e7 lb) with room; the field's own rule then holds the case.
+constexpr double kMaxStudyValue = 1e12;
 
 // The nominal's pitch profile: before Table V's first row (14 s) the vehicle rises vertically,
 // pitch 0 at t = 0.
@@ -187,14 +190,18 @@ std::vector<FieldSpec> launch_fields() {
       field("insertion_tolerance", T::kObject,
             "a launch succeeds (a Monte Carlo row's success) when its insertion is within these "
             "of INITIA's target and no structural limit was exceeded"),
-      field("insertion_tolerance/velocity_fps", T::kNumber, "|V| - target").above(0).def(10.0),
+      field("insertion_tolerance/velocity_fps", T::kNumber, "|V| - target")
+          .range(0, true, kMaxSpeedFps, false)
+          .def(10.0),
       field("insertion_tolerance/altitude_ft", T::kNumber, "altitude - target")
-          .above(0)
+          .range(0, true, kMaxAltitudeFt, false)
           .def(2000.0),
       field("insertion_tolerance/flight_path_deg", T::kNumber, "inertial flight-path angle")
-          .above(0)
+          .range(0, true, 90, false)
           .def(0.1),
-      field("insertion_tolerance/inclination_deg", T::kNumber, "").above(0).def(0.1),
+      field("insertion_tolerance/inclination_deg", T::kNumber, "")
+          .range(0, true, 180, false)
+          .def(0.1),
       field("vehicle_overrides", T::kObjects,
             "numbers written into the vehicle document before it is read (what a Monte Carlo "
             "case scenario carries); each path must name a number there")
@@ -202,7 +209,7 @@ std::vector<FieldSpec> launch_fields() {
       field("vehicle_overrides/path", T::kString,
             "JSON pointer into the vehicle document, e.g. "
             "/configurations/mated/engines/thrust_vac_lbf"),
-      field("vehicle_overrides/value", T::kNumber, ""),
+      field("vehicle_overrides/value", T::kNumber, "").between(-kMaxStudyValue, kMaxStudyValue),
       field("dispersions", T::kObject,
             "a Monte Carlo study of this scenario (`lass montecarlo`, POST /api/studies; "
             "docs/montecarlo.md); a single run flies the nominal values"),
@@ -217,19 +224,19 @@ std::vector<FieldSpec> launch_fields() {
           .req(),
       one_of("dispersions/parameters/distribution", {"normal", "uniform", "choice"}, "").req(),
       field("dispersions/parameters/sigma", T::kNumber, "normal: 1 sigma, absolute")
-          .at_least(0)
-          .opt(),
+          .between(0, kMaxStudyValue),
       field("dispersions/parameters/sigma_fraction", T::kNumber,
             "normal: 1 sigma as a fraction of |nominal| (exactly one of sigma, sigma_fraction)")
-          .at_least(0)
-          .opt(),
+          .between(0, 10),
       field("dispersions/parameters/truncate_sigma", T::kNumber,
             "normal: values beyond this many sigma are redrawn; absent: not truncated")
-          .at_least(1)
-          .opt(),
-      field("dispersions/parameters/low", T::kNumber, "uniform: [low, high)").opt(),
-      field("dispersions/parameters/high", T::kNumber, "uniform").opt(),
-      field("dispersions/parameters/values", T::kNumbers, "choice: equally likely values").opt(),
+          .between(1, 10),
+      field("dispersions/parameters/low", T::kNumber, "uniform: [low, high)")
+          .between(-kMaxStudyValue, kMaxStudyValue),
+      field("dispersions/parameters/high", T::kNumber, "uniform")
+          .between(-kMaxStudyValue, kMaxStudyValue),
+      field("dispersions/parameters/values", T::kNumbers, "choice: equally likely values")
+          .between(-kMaxStudyValue, kMaxStudyValue),
       field("abort", T::kObject, "the abort (5.1, 5.9; docs/aborts.md)"),
       field("abort/enabled", T::kBoolean, "fly an abort").def(false),
       field("abort/time_s", T::kNumber,

@@ -173,11 +173,16 @@ TEST(LaunchScenarioFields, TheReaderEnforcesEveryRuleOfTheTable) {
 }
 
 TEST(LaunchScenarioFields, TheCanonicalDocumentWritesExactlyTheTablesRows) {
-  // abort/sites is empty (the built-in list) in each: its item rows are not written.
-  for (const char* name : {"nominal", "abort-launch-site", "abort-downrange", "abort-auto"})
-    expect_rows_match(launch_scenario_fields(), builtin_scenario(name), {"abort/sites/"});
+  // abort/sites is empty (the built-in list) in each, and so are vehicle_overrides and (but in
+  // nominal-dispersed) the dispersed parameters: their item rows are not written; a parameter
+  // writes the members of its distribution only.
+  const std::set<std::string> items = {"abort/sites/", "vehicle_overrides/",
+                                       "dispersions/parameters/"};
+  for (const auto& name : builtin_scenario_names())
+    if (name.rfind("nesc-", 0) != 0)
+      expect_rows_match(launch_scenario_fields(), builtin_scenario(name), items);
   expect_rows_match(launch_scenario_fields(), scenario_from_json(json::object(), "t").canonical,
-                    {"abort/sites/"});
+                    items);
 }
 
 TEST(LaunchScenarioFields, SitesAreChecked) {
@@ -282,22 +287,23 @@ TEST(ResultFields, ALaunchResultWritesExactlyTheTablesRows) {
     const json doc = result_to_json(simulate(sc.vehicle, sc.scenario), sc);
     // The nominal has no abort summary, the aborts no insertion; an abort may not reach its
     // terminal state.
-    expect_rows_match(launch_result_fields(), doc, {"abort/", "insertion/"});
+    expect_rows_match(launch_result_fields(), doc, {"abort/", "insertion/", "structural_breach/"});
     if (doc["abort"].is_object())
       expect_rows_match(launch_result_fields(), doc,
                         {"insertion/", "abort/terminal/", "abort/limit_broken/", "abort/orbit/",
-                         "abort/candidates/", "abort/settings/"});
+                         "abort/candidates/", "abort/settings/", "structural_breach/"});
   }
   // Mode auto: the candidates and the pick's settings are written in full.
   {
     const LoadedScenario sc = scenario_from_json(builtin_scenario("abort-auto"), "auto");
     const json doc = result_to_json(simulate(sc.vehicle, sc.scenario), sc);
     ASSERT_FALSE(doc["abort"]["candidates"].empty());
-    expect_rows_match(
-        launch_result_fields(), doc,
-        {"insertion/", "abort/limit_broken/", "abort/orbit/", "abort/candidates/settings/",
-         "abort/candidates/range_to_site_nmi", "abort/candidates/terminal_altitude_ft"});
-    if (doc["insertion"].is_object()) expect_rows_match(launch_result_fields(), doc, {"abort/"});
+    expect_rows_match(launch_result_fields(), doc,
+                      {"insertion/", "structural_breach/", "abort/limit_broken/", "abort/orbit/",
+                       "abort/candidates/settings/", "abort/candidates/range_to_site_nmi",
+                       "abort/candidates/terminal_altitude_ft"});
+    if (doc["insertion"].is_object())
+      expect_rows_match(launch_result_fields(), doc, {"abort/", "structural_breach/"});
   }
   // A downrange abort at 230 s breaks the heating limit: `limit_broken` is written in full.
   json lost = builtin_scenario("abort-downrange");
@@ -307,7 +313,7 @@ TEST(ResultFields, ALaunchResultWritesExactlyTheTablesRows) {
   ASSERT_TRUE(doc["abort"]["limit_broken"].is_object());
   expect_rows_match(launch_result_fields(), doc,
                     {"insertion/", "abort/terminal/", "abort/orbit/", "abort/candidates/",
-                     "abort/settings/"});
+                     "abort/settings/", "structural_breach/"});
 }
 
 TEST(ResultFields, AFreeFlightResultWritesExactlyTheTablesRows) {

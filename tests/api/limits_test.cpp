@@ -66,9 +66,11 @@ TEST(ScenarioRanges, EveryNumberOfBothScenarioTablesHasAFiniteRange) {
 // The numbers of array rows are held to the row's range one by one (the table's probe covers
 // the single numbers: tests/api/field_table_test.cpp).
 TEST(ScenarioRanges, TheReadersHoldEachNumberOfAnArrayToItsRange) {
-  const json nominal = builtin_scenario("nominal");
+  // nominal-windy: the nominal with a wind profile (the nominal's arrays of it are empty). The
+  // dispersed parameters' values are held by the block's reader (MonteCarlo tests).
+  const json nominal = builtin_scenario("nominal-windy");
   for (const auto& f : launch_scenario_fields()) {
-    if (f.type != FieldType::kNumbers) continue;
+    if (f.type != FieldType::kNumbers || f.path.rfind("dispersions/parameters/", 0) == 0) continue;
     json doc = nominal;
     json& items = doc[json::json_pointer("/" + f.path)];
     items.back() = f.hi + 1;  // the last: a time beyond the range is still increasing

@@ -47,7 +47,7 @@ TEST(RequestJson, ScenarioByNameReadsAsTheBuiltInDocument) {
   ASSERT_EQ(errors.size(), 1u);
   EXPECT_EQ(errors[0].path, "/scenario");
   EXPECT_NE(errors[0].message.find("\"nominl\""), std::string::npos);
-  EXPECT_NE(errors[0].message.find("nominal, abort-launch-site, abort-downrange"),
+  EXPECT_NE(errors[0].message.find("nominal, nominal-windy, nominal-dispersed, abort-launch-site"),
             std::string::npos);
 }
 
