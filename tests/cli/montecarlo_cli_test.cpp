@@ -41,7 +41,15 @@ TEST(MonteCarloCli, SameBytesForOneTwoThreadsAndThreeMpiRanks) {
       "mpirun --oversubscribe -np 3 " +
       std::string(LASS_EXE) + " montecarlo " + file + " --mpi > " + out + " 2>" + out + ".err";
   if (std::system("command -v mpirun > /dev/null") != 0) GTEST_SKIP() << "no mpirun";
-  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  const int status = std::system(cmd.c_str());
+  auto slurp = [](const std::string& path) {
+    std::ifstream in(path);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  };
+  // A sanitizer build has no MPI (cli/CMakeLists.txt) and says so; the normal build runs ranks.
+  if (status != 0 && slurp(out + ".err").find("built without MPI") != std::string::npos)
+    GTEST_SKIP() << "this lass was built without MPI";
+  ASSERT_EQ(status, 0) << cmd << "\n" << slurp(out + ".err");
   std::ifstream in(out);
   const std::string mpi((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   EXPECT_EQ(mpi, one.out);
