@@ -3,6 +3,7 @@
 // prints a scenario `lass run` flies to its row; a bad path is refused naming it (exit 2).
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <fstream>
@@ -17,8 +18,12 @@ using lass::testing_cli::run_lass;
 using nlohmann::json;
 using ::testing::HasSubstr;
 
+// A 7-case nominal-dispersed, in a file of this test's own (ctest runs the tests of this file in
+// parallel processes).
 std::string study_file() {
-  const std::string path = ::testing::TempDir() + "/lass_mc_study.json";
+  const std::string path = ::testing::TempDir() + "/lass_mc_study_" +
+                           ::testing::UnitTest::GetInstance()->current_test_info()->name() + "_" +
+                           std::to_string(::getpid()) + ".json";
   json doc = json::parse(run_lass("scenario nominal-dispersed").out);
   doc["dispersions"]["cases"] = 7;
   std::ofstream(path) << doc.dump();
@@ -35,7 +40,8 @@ TEST(MonteCarloCli, SameBytesForOneTwoThreadsAndThreeMpiRanks) {
   EXPECT_EQ(doc["summary"]["cases"], 7);
 
   // Open MPI refuses root without these (CI runs as root); loopback only, no other hosts.
-  const std::string out = ::testing::TempDir() + "/lass_mc_mpi.json";
+  const std::string out =
+      ::testing::TempDir() + "/lass_mc_mpi_" + std::to_string(::getpid()) + ".json";
   const std::string cmd =
       "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_btl=self,vader "
       "mpirun --oversubscribe -np 3 " +
