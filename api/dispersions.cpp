@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
-#include <stdexcept>
 
 #include "api/document_fields.h"
 #include "api/json_reader.h"
@@ -39,13 +38,6 @@ double standard_normal(std::uint64_t seed, std::uint64_t k, std::uint64_t p, std
   return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * kPi * u2);
 }
 
-// The scenario table's row of a member of the block.
-const FieldSpec& row(const std::string& path) {
-  for (const auto& f : launch_scenario_fields())
-    if (f.path == path) return f;
-  throw std::logic_error("no scenario field " + path);
-}
-
 // A number held to its table row, or the error at `at`.
 std::optional<double> checked(const json& v, const std::string& row_path, const std::string& at,
                               std::vector<FieldError>& errors) {
@@ -53,7 +45,7 @@ std::optional<double> checked(const json& v, const std::string& row_path, const 
     errors.push_back({at, short_value(v) + ": must be a finite number"});
     return std::nullopt;
   }
-  const FieldSpec& f = row(row_path);
+  const FieldSpec& f = launch_scenario_field(row_path);
   if (!in_range(f, v.get<double>())) {
     errors.push_back({at, short_value(v) + ": " + range_message(f)});
     return std::nullopt;

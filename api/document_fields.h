@@ -13,6 +13,8 @@ namespace lass::api {
 // The launch scenario (api/scenario_json.h). Its defaults are the nominal's: the table is where
 // they are written, in the interface units the document prints back.
 const std::vector<FieldSpec>& launch_scenario_fields();
+// Its row at `path` ("abort/time_s"); std::logic_error for a path not in the table (a bug).
+const FieldSpec& launch_scenario_field(const std::string& path);
 // Table V, the inertial pitch profile as the seed prints it (seconds, radians), and its degrees:
 // each radian value times kRadToDeg. Dividing a printed degree value by kRadToDeg gives the
 // seed's radians back to the last bit (multiplying by kDegToRad does not, for two of them).

@@ -205,8 +205,7 @@ std::vector<MonteCarloRow> fly_case(const MonteCarloStudy& study, std::size_t k)
   }
   const LoadedScenario& sc = *loaded;
   if (!study.with_aborts) {
-    LaunchScenario launch = sc.scenario;
-    Simulation sim(sc.vehicle, launch);
+    Simulation sim(sc.vehicle, sc.scenario);
     sim.keep_samples = false;
     rows.push_back(row_of(sc, k, std::nullopt, inputs, sim.run()));
     return rows;

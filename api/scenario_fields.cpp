@@ -1,6 +1,8 @@
 // The field tables of the two scenario kinds (docs/scenario.md). The launch table holds the
 // nominal's values as its defaults; the reader (api/scenario_json.cpp) fills absent fields from
 // it and checks the rules written here, the canonical writer writes every row.
+#include <stdexcept>
+
 #include "api/document_fields.h"
 #include "core/constants.h"
 
@@ -8,6 +10,12 @@ namespace lass::api {
 
 using nlohmann::json;
 using T = FieldType;
+
+const FieldSpec& launch_scenario_field(const std::string& path) {
+  for (const auto& f : launch_scenario_fields())
+    if (f.path == path) return f;
+  throw std::logic_error("no scenario field " + path);
+}
 
 const std::vector<double>& table_v_time_s() {
   static const std::vector<double> t = {14, 20, 30, 40, 50, 60, 100, 120, 140, 180, 220, 240};

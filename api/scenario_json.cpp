@@ -161,16 +161,10 @@ json canonical_of(const json& full) {
   return out;
 }
 
-const FieldSpec& row(const std::string& path) {
-  for (const auto& f : launch_scenario_fields())
-    if (f.path == path) return f;
-  throw std::logic_error("no scenario field " + path);
-}
-
 // A number of the document, checked against its table row: `path` is the row, `r` the reader
 // of its parent object.
 double checked(JsonReader& r, const std::string& path) {
-  const FieldSpec& f = row(path);
+  const FieldSpec& f = launch_scenario_field(path);
   const std::string key = path.substr(path.rfind('/') + 1);
   const double v = r.number(key);
   if (r.has(key) && is_finite_number(r.node()[key]) && !in_range(f, v))
@@ -180,7 +174,7 @@ double checked(JsonReader& r, const std::string& path) {
 
 // The numbers of an array row, each checked against the row's range (the first one outside).
 void checked_items(JsonReader& r, const std::string& path, const std::vector<double>& values) {
-  const FieldSpec& f = row(path);
+  const FieldSpec& f = launch_scenario_field(path);
   const std::string key = path.substr(path.rfind('/') + 1);
   for (std::size_t i = 0; i < values.size(); ++i)
     if (!in_range(f, values[i])) {
@@ -214,7 +208,7 @@ void read_abort(JsonReader& r, AbortConfig& a) {
   sub("orbit_target", [&](JsonReader& ot) {
     const double perigee = checked(ot, "abort/orbit_target/perigee_alt_nmi");
     const double apogee = checked(ot, "abort/orbit_target/apogee_alt_nmi");
-    if (in_range(row("abort/orbit_target/apogee_alt_nmi"), apogee))
+    if (in_range(launch_scenario_field("abort/orbit_target/apogee_alt_nmi"), apogee))
       check(ot, "apogee_alt_nmi", apogee >= perigee, apogee, "must not be below perigee_alt_nmi");
     a.orbit_perigee_altitude_ft = perigee * kFtPerNmi;
     a.orbit_apogee_altitude_ft = apogee * kFtPerNmi;
@@ -252,7 +246,7 @@ void read_abort(JsonReader& r, AbortConfig& a) {
     a.max_range_nmi = checked(su, "abort/success/max_range_nmi");
     a.min_altitude_ft = checked(su, "abort/success/min_altitude_ft");
     a.max_altitude_ft = checked(su, "abort/success/max_altitude_ft");
-    if (in_range(row("abort/success/max_altitude_ft"), a.max_altitude_ft))
+    if (in_range(launch_scenario_field("abort/success/max_altitude_ft"), a.max_altitude_ft))
       check(su, "max_altitude_ft", a.max_altitude_ft > a.min_altitude_ft, a.max_altitude_ft,
             "must be above min_altitude_ft");
     a.load_limit_g = checked(su, "abort/success/load_limit_g");
@@ -350,8 +344,8 @@ LoadedScenario load(const json& user_doc, const json* vehicle_given, const std::
     perigee_nmi = checked(r, "orbit/perigee_alt_nmi");
     s.perigee_altitude_ft = perigee_nmi * kFtPerNmi;
     const double apogee_nmi = checked(r, "orbit/apogee_alt_nmi");
-    if (in_range(row("orbit/apogee_alt_nmi"), apogee_nmi) &&
-        in_range(row("orbit/perigee_alt_nmi"), perigee_nmi))
+    if (in_range(launch_scenario_field("orbit/apogee_alt_nmi"), apogee_nmi) &&
+        in_range(launch_scenario_field("orbit/perigee_alt_nmi"), perigee_nmi))
       check(r, "apogee_alt_nmi", apogee_nmi >= perigee_nmi, apogee_nmi,
             "must not be below perigee_alt_nmi");
     s.apogee_altitude_ft = apogee_nmi * kFtPerNmi;
@@ -437,7 +431,7 @@ LoadedScenario load(const json& user_doc, const json* vehicle_given, const std::
   s.sample_interval_s = checked(root, "sample_interval_s");
   // The work budget (api/limits.h): checked before anything is flown, so that validating an
   // abort (which flies the launch) is bounded too.
-  if (in_range(row("sequence/max_time_s"), s.max_time_s)) {
+  if (in_range(launch_scenario_field("sequence/max_time_s"), s.max_time_s)) {
     check_work(root, "minor_step_s", s.minor_step_s, "max_time_s", s.max_time_s, kWorkLimits.steps,
                "minor cycles");
     check_work(root, "sample_interval_s", s.sample_interval_s, "max_time_s", s.max_time_s,

@@ -329,6 +329,10 @@ class Fun {
 
   void track_peaks() {
     const AeroOutput& aero = s_.env.aero;
+    // Once per cycle, for the abort's limits and the q-alpha under thrust (not needed in a coast).
+    const double total_alpha = s_.abort_commanded || s_.engines_on
+                                   ? total_angle_of_attack(aero.alpha_rad, aero.beta_rad)
+                                   : 0.0;
     if (s_.abort_commanded) {
       AbortSummary& a = *s_.result.abort;
       EntryLimitInput lim;
@@ -336,7 +340,7 @@ class Fun {
       lim.q_psf = aero.q_psf;
       lim.heating_btu_ft2_s = aero.heating_btu_ft2_s;
       lim.normal_load_g = normal_load_g();
-      lim.total_alpha_rad = total_angle_of_attack(aero.alpha_rad, aero.beta_rad);
+      lim.total_alpha_rad = total_alpha;
       lim.powered = s_.engines_on && s_.phase == Phase::kAbortBurn;
       if (lim.powered)
         a.max_q_alpha_psf_deg =
@@ -364,7 +368,7 @@ class Fun {
       pk.max_accel_orbiter_g = std::max(pk.max_accel_orbiter_g, s_.accel_g);
     if (aero.q_psf > kAlphaPeakMinQPsf)
       pk.max_alpha_rad = std::max(pk.max_alpha_rad, std::abs(aero.alpha_rad));
-    if (s_.engines_on) track_q_alpha(aero);
+    if (s_.engines_on) track_q_alpha(aero.q_psf * total_alpha * kRadToDeg);
     pk.max_heating_btu_ft2_s = std::max(pk.max_heating_btu_ft2_s, aero.heating_btu_ft2_s);
     // Attitude errors under E-guidance, powered flight: the peak of the transients that follow a
     // commanded step (the switch at GTPPCO, orbiter ignition), and the largest error once the
@@ -379,9 +383,7 @@ class Fun {
   }
 
   // q-alpha under thrust: the peak, and the configuration's structural limit before an abort.
-  void track_q_alpha(const AeroOutput& aero) {
-    const double q_alpha =
-        aero.q_psf * total_angle_of_attack(aero.alpha_rad, aero.beta_rad) * kRadToDeg;
+  void track_q_alpha(double q_alpha) {
     Peaks& pk = s_.result.peaks;
     if (q_alpha > pk.max_q_alpha_psf_deg) {
       pk.max_q_alpha_psf_deg = q_alpha;
