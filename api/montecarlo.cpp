@@ -302,6 +302,7 @@ MonteCarloResult run_montecarlo(const MonteCarloStudy& study, unsigned jobs,
         i = next++;
       }
       per_case[i] = fly_case(study, share[i]);
+      if (control.on_case) control.on_case(share[i], per_case[i]);
       std::size_t d;
       {
         const std::lock_guard<std::mutex> lock(mutex);

@@ -79,6 +79,9 @@ struct MonteCarloResult {
 struct MonteCarloControl {
   std::function<void(std::size_t done, std::size_t total)> on_progress;  // cases
   const std::atomic<bool>* stop = nullptr;  // checked before each case is started
+  // Each case's rows as soon as it is flown (its launch, or its aborts in abort-time order), from
+  // the thread that flew it: a service stores them so that a study cut by a crash keeps them.
+  std::function<void(std::size_t case_index, const std::vector<MonteCarloRow>& rows)> on_case;
 };
 
 // Flies the cases k with k % stride == offset (an MPI rank's cyclic share; 1, 0: every case) on

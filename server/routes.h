@@ -98,6 +98,7 @@ class Routes {
   Response cancel_study(const Call& c);
   Response get_study_case(const Call& c);
   storage::SweepRecord existing_study(const std::string& id_segment);
+  nlohmann::json partial_study_document(const storage::SweepRecord& rec);
 
   struct CachedDocument {
     storage::RunRecord record;  // the row it was made from

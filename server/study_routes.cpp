@@ -158,6 +158,14 @@ Response Routes::post_study(const Call& c) {
     api::MonteCarloControl control;
     control.stop = sink.stop;
     control.on_progress = [&](std::size_t done, std::size_t total) { sink.progress(done, total); };
+    // Row k * (abort times, or 1) + j: the document's order, so that a crash leaves its first
+    // cases readable (partial_study_document).
+    const std::size_t per_case = std::max<std::size_t>(1, study.abort_times_s.size());
+    control.on_case = [&](std::size_t k, const std::vector<api::MonteCarloRow>& rows) {
+      for (std::size_t j = 0; j < rows.size(); ++j)
+        sink.row(static_cast<std::int64_t>(k * per_case + j),
+                 api::montecarlo_row_to_json(study, rows[j]).dump());
+    };
     const api::MonteCarloResult r = api::run_montecarlo(study, sink.jobs, control);
     return BatchRunner::Flown{api::montecarlo_to_json(study, r).dump(), r.cases_done,
                               study.base.dispersions.cases, r.complete};
@@ -234,8 +242,43 @@ Response Routes::list_studies(const Call& c) {
   return json_response(http::status::ok, {{"studies", list}, {"next", next}});
 }
 
+// A study cut short with no document (the server killed): its document rebuilt from the rows
+// stored as they were flown, the first whole cases in order, as a stopped study's own document
+// gives them; null when its request no longer reads.
+json Routes::partial_study_document(const storage::SweepRecord& rec) {
+  std::vector<api::FieldError> errors;
+  const auto study = read_study(json::parse(rec.request_json, nullptr, false), errors);
+  if (!study) return nullptr;
+  const std::size_t per_case = std::max<std::size_t>(1, study->abort_times_s.size());
+  api::MonteCarloResult partial;
+  std::int64_t expected = 0;
+  for (const auto& [idx, data] : store_.sweep_rows(rec.id)) {
+    if (idx != expected++) break;  // rows past a gap were flown out of order: left out
+    partial.rows.push_back(
+        api::montecarlo_row_from_json(*study, json::parse(data, nullptr, false)));
+  }
+  partial.rows.resize(partial.rows.size() / per_case * per_case);  // whole cases only
+  partial.cases_done = partial.rows.size() / per_case;
+  partial.complete = partial.cases_done == study->base.dispersions.cases;
+  return api::montecarlo_to_json(*study, partial);
+}
+
 Response Routes::get_study(const Call& c) {
-  return json_response(http::status::ok, study_document(existing_study(c.params[0]), true));
+  const storage::SweepRecord rec = existing_study(c.params[0]);
+  json doc = study_document(rec, true);
+  if (rec.status == "interrupted" && rec.result_json.empty() && rec.started_at.size()) {
+    doc["document"] = partial_study_document(rec);
+    if (doc["document"].is_object()) {
+      const std::size_t flown = doc["document"]["summary"]["cases"];
+      const std::size_t total = doc["document"]["study"]["cases"];
+      // As a stopped study's own state says it (BatchRunner::execute).
+      doc["error"] = rec.error + ": " + std::to_string(flown) + " of " + std::to_string(total) +
+                     " cases flown";
+      doc["progress"]["fraction"] =
+          total ? static_cast<double>(flown) / static_cast<double>(total) : 0.0;
+    }
+  }
+  return json_response(http::status::ok, doc);
 }
 
 // POST /api/studies/{id}/cancel, as for sweeps.

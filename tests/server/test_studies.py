@@ -188,12 +188,23 @@ def test_sigterm_during_a_study_and_a_queued_one_read_interrupted_after_restart(
     assert doc["error"] == "the server stopped before the study started"
 
 
-def test_kill_9_during_a_study_reads_interrupted(start_server):
+def test_kill_9_during_a_study_keeps_its_cases_flown(start_server, tmp_path):
+    # Each case's rows are stored as it is flown: after kill -9 and a restart on the same file
+    # the study reads as a SIGTERM leaves it, its first cases with their rows and the reason.
     s = start_server("--workers", "2")
     sid = check(s.post("/api/studies", LONG), "/api/studies", "POST", 202)["id"]
-    wait_study(s, sid, moving)
+    wait_study(s, sid, lambda d: moving(d) and d["progress"]["fraction"] > 0.002)
+    time.sleep(0.6)  # more than a batch interval: some rows are committed
     s.stop(sig=signal.SIGKILL)
     again = start_server("--workers", "2", db=s.db)
     doc = check(again.get(f"/api/studies/{sid}"), "/api/studies/{id}", "GET", 200)
-    assert doc["status"] == "interrupted" and doc["document"] is None
-    assert doc["error"] == "the server stopped during the study"
+    assert doc["status"] == "interrupted"
+    mc = doc["document"]
+    flown = mc["summary"]["cases"]
+    assert 0 < flown < LONG_CASES and mc["summary"]["complete"] is False
+    assert [r["case"] for r in mc["rows"]] == list(range(flown))
+    assert doc["error"] == f"the server stopped during the study: {flown} of {LONG_CASES} cases flown"
+    assert doc["progress"]["fraction"] == flown / LONG_CASES
+    # Each row is the row the CLI flies for that case.
+    whole = cli(tmp_path, LONG["scenario"], "--cases", str(flown))
+    assert mc["rows"] == whole["rows"]
