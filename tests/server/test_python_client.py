@@ -45,6 +45,9 @@ def test_a_run_returns_its_result_and_its_samples_are_a_frame_with_the_dictionar
     assert df.attrs["units"]["altitude_ft"] == "ft" and df.attrs["units"]["t_s"] == "s"
     assert df.attrs["symbols"]["altitude_ft"] == dictionary["altitude_ft"]["lass_symbol"]
     assert df.attrs["run_id"] == run["id"]
+    table = client.parameters()
+    assert table["key"].tolist() == list(dictionary)
+    assert dict(zip(table["key"], table["unit"])) == {k: p["unit"] for k, p in dictionary.items()}
     assert df["t_s"].is_monotonic_increasing and df["t_s"].is_unique
     assert df["altitude_ft"].tolist() == [s["altitude_ft"] for s in stored]  # bit for bit
     # Physics: the launch climbs from the pad to orbit; Mach rises through 1.

@@ -102,7 +102,8 @@ class Client:
     def parameters(self):
         """The telemetry dictionary (GET /api/parameters): one row per key with its `unit`,
         `name`, `group`, `format`, `description` and `lass_symbol`."""
-        return pd.DataFrame.from_records(self._parameters())
+        return pd.DataFrame.from_records(self._parameters(), columns=[
+            "key", "unit", "name", "lass_symbol", "group", "format", "description"])
 
     def _parameters(self):
         if self._dictionary is None:
