@@ -5,6 +5,7 @@ the frames must carry."""
 import json
 import pathlib
 import sys
+import threading
 import time
 
 import pandas as pd
@@ -59,7 +60,8 @@ def test_a_run_returns_its_result_and_its_samples_are_a_frame_with_the_dictionar
     window = client.samples(run["id"], fields=["altitude_ft", "mach"], from_s=100, to_s=140)
     assert list(window.columns) == ["t_s", "altitude_ft", "mach"]
     assert window["t_s"].between(100, 140).all() and len(window) > 0
-    assert window.attrs["units"] == {"t_s": "s", "altitude_ft": "ft", "mach": dictionary["mach"]["unit"]}
+    assert window.attrs["units"] == {"t_s": "s", "altitude_ft": "ft",
+                                     "mach": dictionary["mach"]["unit"]}
 
 
 def test_events_are_a_frame_in_time_order_with_the_flight_s_events(client, server):
@@ -220,3 +222,33 @@ def test_a_token_server_refuses_a_client_without_its_token(start_server):
         assert list(lass.telemetry(run["id"]))[-1]["type"] == "end"
         lass.delete(run["id"])
         assert lass.runs().empty
+
+
+def test_a_full_queue_raises_503_with_retry_after(start_server):
+    s = start_server("--workers", "1", "--queue", "1")
+    with Client(s.url) as lass:
+        flying = lass.run({}, realtime_factor=1, wait=False)
+        waiting = lass.run({}, wait=False)
+        with pytest.raises(LassError) as e:
+            lass.run({}, wait=False)
+        assert e.value.status == 503 and e.value.retry_after is not None and e.value.retry_after > 0
+        assert len(lass.runs()) == 2  # nothing stored for the refused one
+        lass.cancel(waiting["id"])
+        lass.cancel(flying["id"])
+        assert lass.wait_run(flying["id"], max_wait_s=30)["status"] == "cancelled"
+
+
+def test_leaving_the_telemetry_loop_early_closes_its_connection_and_thread(client):
+    run = client.run({}, realtime_factor=5, wait=False)
+    before = {t for t in threading.enumerate() if t.name == "lass-telemetry"}
+    assert not before
+    for frame in client.telemetry(run["id"]):
+        if frame["type"] == "sample" and frame["seq"] == 3:
+            break
+    # The generator is closed by the break's garbage collection; the thread ends with it.
+    deadline = time.time() + 10
+    while any(t.name == "lass-telemetry" for t in threading.enumerate()):
+        assert time.time() < deadline, "the telemetry thread outlived its loop"
+        time.sleep(0.05)
+    assert requests.get(f"{client.base_url}/api/health", timeout=10).json()["status"] == "ok"
+    client.cancel(run["id"])

@@ -26,7 +26,8 @@ def scenario_value(scenario):
         if isinstance(scenario, os.PathLike) or text.endswith(".json") or os.path.isfile(text):
             return json.loads(pathlib.Path(text).read_text())
         return text
-    raise TypeError(f"scenario: a dict, a file path or a built-in name, not {type(scenario).__name__}")
+    raise TypeError("scenario: a dict, a file path or a built-in name, "
+                    f"not {type(scenario).__name__}")
 
 
 class Client:
