@@ -2,8 +2,10 @@
 every call's contract (DataFrames with the dictionary's keys and units, paging, the WebSocket's
 frames to `end`, sweeps and studies as rows, problem details raised, the token) and the physics
 the frames must carry."""
+import asyncio
 import json
 import pathlib
+import signal
 import sys
 import threading
 import time
@@ -11,9 +13,10 @@ import time
 import pandas as pd
 import pytest
 import requests
+import websockets
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[2] / "clients" / "python"))
-from lass_client import Client, LassError  # noqa: E402
+from lass_client import Client, LassError, TelemetryClosed  # noqa: E402
 
 # Short flights (test_faults.py's): an abort 20 s after liftoff, done within 58 s.
 QUICK = {"abort": {"enabled": True, "time_s": 20}, "sequence": {"max_time_s": 58}}
@@ -252,3 +255,56 @@ def test_leaving_the_telemetry_loop_early_closes_its_connection_and_thread(clien
         time.sleep(0.05)
     assert requests.get(f"{client.base_url}/api/health", timeout=10).json()["status"] == "ok"
     client.cancel(run["id"])
+
+
+def test_a_server_stopping_mid_stream_ends_the_iterator_with_end_or_1012(start_server):
+    """SIGTERM during a live run: its WebSocket gets the `end` frame (interrupted) or close code
+    1012 (docs/api.md), which the iterator raises as TelemetryClosed; nothing else."""
+    s = start_server("--workers", "2")
+    with Client(s.url) as lass:
+        rid = lass.run({}, realtime_factor=5, wait=False)["id"]
+        frames = []
+        try:
+            for frame in lass.telemetry(rid):
+                frames.append(frame)
+                if frame["type"] == "sample" and frame["seq"] == 5:
+                    s.proc.send_signal(signal.SIGTERM)
+            ended = frames[-1]
+            assert ended["type"] == "end" and ended["status"] == "interrupted", ended
+        except TelemetryClosed as e:
+            assert e.code == 1012, e
+        assert frames[0]["type"] == "hello" and len(frames) > 6
+    assert s.proc.wait(timeout=15) == 0
+
+
+def test_a_close_before_end_raises_telemetry_closed_with_its_code():
+    """A lagging client's close (1013, docs/api.md "Slow clients"), from a stand-in server: the
+    real one reads a client this fast too quickly to close it."""
+    ready, stop = threading.Event(), threading.Event()
+    box = {}
+
+    async def handler(ws, path):
+        box["path"] = path
+        await ws.send(json.dumps({"type": "hello", "run_id": 1, "status": "running", "keys": []}))
+        await ws.close(code=1013, reason="too far behind")
+
+    async def serve():
+        async with websockets.serve(handler, "127.0.0.1", 0) as srv:
+            box["port"] = srv.sockets[0].getsockname()[1]
+            ready.set()
+            while not stop.is_set():
+                await asyncio.sleep(0.05)
+
+    thread = threading.Thread(target=asyncio.run, args=(serve(),), daemon=True)
+    thread.start()
+    assert ready.wait(10)
+    try:
+        frames = []
+        with pytest.raises(TelemetryClosed) as e:
+            for frame in Client(f"http://127.0.0.1:{box['port']}").telemetry(1):
+                frames.append(frame)
+        assert e.value.code == 1013 and "too far behind" in str(e.value)
+        assert [f["type"] for f in frames] == ["hello"] and box["path"] == "/api/runs/1/telemetry"
+    finally:
+        stop.set()
+        thread.join(10)

@@ -41,11 +41,14 @@ def frames(url, headers, fields=None, open_timeout=10):
                                       open_timeout=open_timeout, close_timeout=2) as ws:
             if fields:
                 await ws.send(json.dumps({"type": "subscribe", "fields": list(fields)}))
-            async for message in ws:
-                frame = json.loads(message)
-                inbox.put(frame)
-                if frame.get("type") == "end":
-                    return
+            try:
+                async for message in ws:
+                    frame = json.loads(message)
+                    inbox.put(frame)
+                    if frame.get("type") == "end":
+                        return
+            except websockets.ConnectionClosed:  # a close other than 1000/1001 raises
+                pass
             inbox.put(TelemetryClosed(ws.close_code, ws.close_reason or ""))
 
     def run():
