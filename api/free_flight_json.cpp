@@ -111,6 +111,22 @@ FreeFlightScenario nesc(int n) {
       break;
     case 6:
       break;
+    case 7:  // case 6 in a steady wind of 20 ft/s toward the east
+      s.wind.altitude_ft = {0.0};
+      s.wind.speed_fps = {20.0};
+      s.wind.from_rad = {270.0 * kDegToRad};
+      break;
+    case 8: {
+      // Case 6 in a wind shear: the east component linear in altitude, +70 ft/s at 30,000 ft to
+      // -20 ft/s at sea level. A profile of speed and direction writes it as two segments that
+      // meet at the calm altitude (20/90 of 30,000 ft): from the east below, from the west
+      // above, the turn between them taken within 1 mm of height, at under 3e-6 ft/s.
+      const double calm_ft = 30000.0 * 20.0 / 90.0, turn_ft = 0.001;
+      s.wind.altitude_ft = {0.0, calm_ft, calm_ft + turn_ft, 30000.0};
+      s.wind.speed_fps = {20.0, 0.0, 90.0 * turn_ft / 30000.0, 70.0};
+      s.wind.from_rad = {90.0 * kDegToRad, 90.0 * kDegToRad, 270.0 * kDegToRad, 270.0 * kDegToRad};
+      break;
+    }
     case 9:
       s.initial.altitude_ft = 0.0;
       s.initial.v_ned_fps = {0.0, 1000.0, -1000.0};
@@ -219,6 +235,7 @@ json free_flight_to_json(const FreeFlightScenario& s) {
           {"pitch", in.attitude.pitch_rad * kRadToDeg},
           {"roll", in.attitude.roll_rad * kRadToDeg}}},
         {"pqr_deg_s", vec_deg(in.pqr_rad_s)}}},
+      {"wind", wind_to_json(s.wind)},
       {"duration_s", s.duration_s},
       {"integrator", integrator_name(s.integrator)},
       {"step_s", s.step_s},
@@ -311,6 +328,15 @@ LoadedFreeFlight free_flight_from_json(const json& doc, const std::string& sourc
     in.pqr_rad_s = vector3(r, "initial/pqr_deg_s", in.pqr_rad_s * kRadToDeg, errors) * kDegToRad;
   });
 
+  // The launch scenario's wind block and rules, its absent members at their defaults (calm).
+  section(root, "wind", [&](JsonReader& r) {
+    json full = wind_to_json(WindProfile{});
+    for (auto it = full.begin(); it != full.end(); ++it)
+      if (r.has(it.key())) *it = r.raw(it.key());  // read here; other keys stay unknown to `r`
+    JsonReader w(full, r.path(), errors);
+    s.wind = read_wind(w, errors);
+  });
+
   ranged(root, "duration_s", s.duration_s);
   if (root.has("integrator"))
     s.integrator = index_of<FreeFlightIntegrator>(kIntegratorNames,
@@ -351,7 +377,8 @@ LoadedFreeFlight free_flight_from_json(const json& doc, const std::string& sourc
 }
 
 std::vector<std::string> nesc_scenario_names() {
-  return {"nesc-01", "nesc-02", "nesc-03", "nesc-04", "nesc-05", "nesc-06", "nesc-09", "nesc-10"};
+  return {"nesc-01", "nesc-02", "nesc-03", "nesc-04", "nesc-05",
+          "nesc-06", "nesc-07", "nesc-08", "nesc-09", "nesc-10"};
 }
 
 bool is_nesc_scenario(const std::string& name) {

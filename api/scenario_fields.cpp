@@ -169,10 +169,10 @@ std::vector<FieldSpec> launch_fields() {
       field("earth/j2", T::kBoolean, "J2 gravity (EGM96 J2) instead of the seed's inverse square")
           .def(false),
       field("wind", T::kObject,
-            "winds aloft (the seed's limitation 2 removed): a horizontal profile over geometric "
-            "altitude, linear between break points and held beyond them; AERO flies the "
-            "air-relative velocity (alpha, beta, Mach, q include the wind). Empty or all-zero "
-            "speeds: calm, the no-wind flight bit for bit"),
+            "winds aloft (the seed's limitation 2 removed): a horizontal profile over altitude "
+            "(geometric; a free flight's geodetic height), linear between break points and held "
+            "beyond them; the aerodynamics fly the air-relative velocity (alpha, beta, Mach, q "
+            "include the wind). Empty or all-zero speeds: calm, the no-wind flight bit for bit"),
       field("wind/altitude_ft", T::kNumbers, "break points, strictly increasing")
           .between(-1000, kMaxAltitudeFt)
           .def(json::array()),
@@ -366,7 +366,7 @@ std::vector<FieldSpec> free_flight_fields() {
     return field(path, T::kNumber, meaning);
   };
   constexpr double kInertia = 1e12, kCoefficient = 100, kDamping = 1000;
-  return {
+  std::vector<FieldSpec> f = {
       one_of("kind", {"free_flight"}, "scenario kind").req(),
       field("name", T::kString, "label"),
       field("earth", T::kObject, "the planet; each constant defaults to the model's"),
@@ -429,6 +429,10 @@ std::vector<FieldSpec> free_flight_fields() {
              "within the work budget")
           .range(0, true, 86400, false),
   };
+  // The launch scenario's wind block, as it is (one set of rows and rules for both).
+  for (const FieldSpec& w : launch_scenario_fields())
+    if (w.path == "wind" || w.path.rfind("wind/", 0) == 0) f.push_back(w);
+  return f;
 }
 
 }  // namespace

@@ -275,6 +275,40 @@ std::string launch_key(const json& canonical) {
 
 }  // namespace
 
+WindProfile read_wind(JsonReader& r, std::vector<FieldError>& errors) {
+  const std::size_t before = errors.size();
+  const auto h = r.increasing("altitude_ft", 0);
+  const auto v = r.numbers("speed_fps", 0);
+  auto from = r.numbers("from_deg", 0);
+  if (errors.size() == before && (v.size() != h.size() || from.size() != h.size()))
+    r.fail("speed_fps", std::to_string(v.size()) + " speeds and " + std::to_string(from.size()) +
+                            " directions: must match the " + std::to_string(h.size()) +
+                            " altitude_ft break points");
+  if (errors.size() == before) {
+    checked_items(r, "wind/altitude_ft", h);
+    checked_items(r, "wind/speed_fps", v);
+    checked_items(r, "wind/from_deg", from);
+  }
+  for (double& x : from) x *= kDegToRad;
+  WindProfile w;
+  w.altitude_ft = h;
+  w.speed_fps = v;
+  w.from_rad = from;
+  w.speed_scale = checked(r, "wind/speed_scale");
+  w.from_offset_rad = checked(r, "wind/from_offset_deg") * kDegToRad;
+  return w;
+}
+
+json wind_to_json(const WindProfile& w) {
+  json from = json::array();
+  for (const double x : w.from_rad) from.push_back(x * kRadToDeg);
+  return {{"altitude_ft", w.altitude_ft},
+          {"speed_fps", w.speed_fps},
+          {"from_deg", from},
+          {"speed_scale", w.speed_scale},
+          {"from_offset_deg", w.from_offset_rad * kRadToDeg}};
+}
+
 std::string fnv1a_hex(const std::string& text) {
   std::uint64_t h = 1469598103934665603ull;
   for (const unsigned char c : text) {
@@ -393,27 +427,7 @@ LoadedScenario load(const json& user_doc, const json* vehicle_given, const std::
     if (r.boolean_or("j2", false)) s.earth.j2 = 1.08262668e-3;  // EGM96 J2
   });
   section("abort", [&](JsonReader& r) { read_abort(r, s.abort); });
-  section("wind", [&](JsonReader& r) {
-    const std::size_t before = errors.size();
-    const auto h = r.increasing("altitude_ft", 0);
-    const auto v = r.numbers("speed_fps", 0);
-    auto from = r.numbers("from_deg", 0);
-    if (errors.size() == before && (v.size() != h.size() || from.size() != h.size()))
-      r.fail("speed_fps", std::to_string(v.size()) + " speeds and " + std::to_string(from.size()) +
-                              " directions: must match the " + std::to_string(h.size()) +
-                              " altitude_ft break points");
-    if (errors.size() == before) {
-      checked_items(r, "wind/altitude_ft", h);
-      checked_items(r, "wind/speed_fps", v);
-      checked_items(r, "wind/from_deg", from);
-    }
-    for (double& x : from) x *= kDegToRad;
-    s.wind.altitude_ft = h;
-    s.wind.speed_fps = v;
-    s.wind.from_rad = from;
-    s.wind.speed_scale = checked(r, "wind/speed_scale");
-    s.wind.from_offset_rad = checked(r, "wind/from_offset_deg") * kDegToRad;
-  });
+  section("wind", [&](JsonReader& r) { s.wind = read_wind(r, errors); });
   section("atmosphere",
           [&](JsonReader& r) { s.density_scale = checked(r, "atmosphere/density_scale"); });
   InsertionTolerance tolerance;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "api/dispersions.h"
+#include "api/json_reader.h"
 #include "core/scenario.h"
 #include "core/vehicle.h"
 
@@ -52,5 +53,10 @@ LoadedScenario load_scenario(const std::string& path);
 double orbiter_ignition_s(const LoadedScenario& scenario);
 
 std::string fnv1a_hex(const std::string& text);
+
+// The `wind` block (the launch scenario's rows `wind/...`, which the free-flight scenario shares):
+// break points and their rules, errors appended through `r`.
+WindProfile read_wind(JsonReader& r, std::vector<FieldError>& errors);
+nlohmann::json wind_to_json(const WindProfile& w);
 
 }  // namespace lass::api

@@ -78,9 +78,16 @@ class Model {
     return geodetic_from_ecef(tip_.transpose() * r_p, sc_.earth).height_ft;
   }
 
-  // Air-relative velocity (no wind): the inertial velocity less the earth's rotation at r.
-  Eigen::Vector3d air_velocity(const Eigen::Vector3d& r_p, const Eigen::Vector3d& v_p) const {
+  // Earth-relative velocity: the inertial velocity less the earth's rotation at r.
+  Eigen::Vector3d earth_velocity(const Eigen::Vector3d& r_p, const Eigen::Vector3d& v_p) const {
     return v_p - omega_p_.cross(r_p);
+  }
+  // Air-relative velocity at geodetic height h: the earth-relative velocity less the wind (NESC
+  // cases 7 and 8; a calm profile subtracts an exact zero, so the no-wind flight is unchanged).
+  Eigen::Vector3d air_velocity(const Eigen::Vector3d& r_p, const Eigen::Vector3d& v_p,
+                               double height_ft) const {
+    return earth_velocity(r_p, v_p) -
+           wind_platform_fps(sc_.wind, height_ft, r_p, gravity_.pole_unit);
   }
 
   // Aerodynamic loads in body axes; eb = body -> platform, w = body rates (inertial; the earth
@@ -89,10 +96,11 @@ class Model {
                   const Eigen::Vector3d& w) const {
     BodyLoads out;
     const FreeFlightBody& b = sc_.body;
-    const Eigen::Vector3d va_b = eb.transpose() * air_velocity(r_p, v_p);
+    const double h = height_ft(r_p);
+    const Eigen::Vector3d va_b = eb.transpose() * air_velocity(r_p, v_p, h);
     const double v = va_b.norm();
     if (v == 0.0) return out;
-    const Air air = air_at(sc_.atmosphere, height_ft(r_p));
+    const Air air = air_at(sc_.atmosphere, h);
     const double qs = 0.5 * air.density_slug_ft3 * v * v * b.area_ft2;
     const Eigen::Vector3d u = va_b / v;
     Eigen::Vector3d lift_dir = Eigen::Vector3d::UnitY().cross(u);
@@ -111,10 +119,10 @@ class Model {
     FreeFlightSample s;
     const Eigen::Matrix3d ep = earth_fixed_to_platform(t);  // r_P = ep r_E
     const Eigen::Vector3d r_e = ep.transpose() * r_p;
-    const Eigen::Vector3d v_air_p = air_velocity(r_p, v_p);
     const Geodetic g = geodetic_from_ecef(r_e, sc_.earth);
+    const Eigen::Vector3d v_air_p = air_velocity(r_p, v_p, g.height_ft);
     const Eigen::Matrix3d c_en = ecef_to_ned(g.latitude_rad, g.longitude_rad);
-    const Eigen::Vector3d v_ned = c_en * ep.transpose() * v_air_p;
+    const Eigen::Vector3d v_ned = c_en * ep.transpose() * earth_velocity(r_p, v_p);
     // local NED -> body = (platform -> body)(earth-fixed -> platform)(NED -> earth-fixed).
     const YawPitchRoll a =
         yaw_pitch_roll_from_local_to_body(eb.transpose() * ep * c_en.transpose());
@@ -190,7 +198,7 @@ FreeFlightResult fly(const FreeFlightScenario& sc, const Model& model, State sta
     }
     const bool last = k == n_steps;
     const double h = model.height_ft(r);
-    const bool impact = k > 0 && h < 0.0 && model.air_velocity(r, v).dot(r) < 0.0;
+    const bool impact = k > 0 && h < 0.0 && model.earth_velocity(r, v).dot(r) < 0.0;
     if (k % per_sample == 0 || last || impact) res.samples.push_back(model.sample(t, r, v, eb, w));
     if (impact) {
       res.termination_reason = "ground_impact";

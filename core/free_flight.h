@@ -12,6 +12,7 @@
 
 #include "core/earth.h"
 #include "core/frames.h"
+#include "core/wind.h"
 
 namespace lass {
 
@@ -52,6 +53,9 @@ struct FreeFlightScenario {
   FreeFlightAtmosphere atmosphere = FreeFlightAtmosphere::kUs1976;
   FreeFlightBody body;
   FreeFlightInitial initial;
+  // Winds over geodetic height (core/wind.h; NESC cases 7 and 8), horizontal in the local
+  // geocentric frame (the NED frame of the cases at the equator). Calm by default.
+  WindProfile wind;
   double duration_s = 30.0;
   FreeFlightIntegrator integrator = FreeFlightIntegrator::kRk4;
   double step_s = 0.01;

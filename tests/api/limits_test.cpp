@@ -78,11 +78,17 @@ TEST(ScenarioRanges, TheReadersHoldEachNumberOfAnArrayToItsRange) {
         only_error(launch_errors(doc), "/" + f.path + "/" + std::to_string(items.size() - 1));
     EXPECT_THAT(e.message, HasSubstr(range_message(f))) << f.path;
   }
-  const json sphere = nesc_scenario("nesc-06");
+  // nesc-08: the sphere in a wind shear (a profile of four break points).
+  const json sphere = nesc_scenario("nesc-08");
   for (const auto& f : free_flight_scenario_fields()) {
     if (f.type != FieldType::kNumbers) continue;
-    const FieldError e = only_error(free_flight_errors(with(sphere, "/" + f.path + "/1", f.lo - 1)),
-                                    "/" + f.path + "/1");
+    // A wind profile's last break point beyond the range (still increasing), a vector's second.
+    const bool wind = f.path.rfind("wind/", 0) == 0;
+    const std::string item =
+        "/" + f.path + "/" +
+        std::to_string(wind ? sphere[json::json_pointer("/" + f.path)].size() - 1 : 1);
+    const FieldError e =
+        only_error(free_flight_errors(with(sphere, item, wind ? f.hi + 1 : f.lo - 1)), item);
     EXPECT_THAT(e.message, HasSubstr(range_message(f))) << f.path;
   }
 }

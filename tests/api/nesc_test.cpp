@@ -210,6 +210,91 @@ TEST(NescCheckCases, OtherCasesRunAndBehave) {
   EXPECT_GT(c10.altitude_msl_ft, 9000.0);
 }
 
+// Cases 7 and 8 (case 6's sphere in a steady wind of 20 ft/s toward the east, and in a shear
+// from -20 ft/s east at sea level to +70 at 30,000 ft): no tools' results are kept for them, so
+// the wind is checked by its physics. q and Mach come from the air-relative velocity; the east
+// velocity's drift from case 6 is what the drag of the wind makes it, sample by sample.
+double east_wind_fps(const std::string& name, double h_ft) {
+  if (name == "nesc-07") return 20.0;
+  return std::clamp(-20.0 + 90.0 * h_ft / 30000.0, -20.0, 70.0);
+}
+
+TEST(NescCheckCases, Case07And08WindsFlyTheAirRelativeVelocity) {
+  const FreeFlightResult calm = run("nesc-06");
+  const FreeFlightBody sphere = free_flight_from_json(nesc_scenario("nesc-06"), "s").scenario.body;
+  for (const std::string name : {"nesc-07", "nesc-08"}) {
+    const FreeFlightResult r = run(name);
+    ASSERT_EQ(r.status, "completed");
+    ASSERT_EQ(r.samples.size(), calm.samples.size());
+    double last_drift = 0;
+    for (std::size_t k = 0; k < r.samples.size(); ++k) {
+      const FreeFlightSample& s = r.samples[k];
+      EXPECT_NEAR(s.lat_deg, 0.0, 1e-9);  // the NED and the local geocentric frame agree here
+      const double ue = s.v_east_fps - east_wind_fps(name, s.altitude_msl_ft);
+      const double v2 = s.v_north_fps * s.v_north_fps + ue * ue + s.v_down_fps * s.v_down_fps;
+      EXPECT_NEAR(s.q_psf, 0.5 * s.density_slug_ft3 * v2, 1e-9 * s.q_psf) << name << " " << s.t_s;
+      EXPECT_NEAR(s.mach, std::sqrt(v2) / s.speed_of_sound_fps, 1e-12) << name << " " << s.t_s;
+      const double drift = s.v_east_fps - calm.samples[k].v_east_fps;
+      if (k > 0) {
+        EXPECT_GT(drift, last_drift) << name << " " << s.t_s;  // pushed east throughout
+      }
+      last_drift = drift;
+    }
+    // The drift's rate (central differences of the 0.1 s samples) is the difference of the two
+    // flights' east drag accelerations, -(rho V S CD / 2m) u_east each.
+    auto east_drag = [&](const FreeFlightSample& s, double wind) {
+      const double v = std::sqrt(2 * s.q_psf / s.density_slug_ft3);
+      return -s.density_slug_ft3 * v * sphere.area_ft2 * sphere.cd / (2 * sphere.mass_slug) *
+             (s.v_east_fps - wind);
+    };
+    for (std::size_t k = 1; k + 1 < r.samples.size(); ++k) {
+      const auto& a = r.samples;
+      const auto& c = calm.samples;
+      const double dt = a[k + 1].t_s - a[k - 1].t_s;
+      const double rate = ((a[k + 1].v_east_fps - c[k + 1].v_east_fps) -
+                           (a[k - 1].v_east_fps - c[k - 1].v_east_fps)) /
+                          dt;
+      const double model =
+          east_drag(a[k], east_wind_fps(name, a[k].altitude_msl_ft)) - east_drag(c[k], 0.0);
+      EXPECT_NEAR(rate, model, 5e-3 * std::abs(model) + 2e-5) << name << " " << a[k].t_s;
+    }
+    EXPECT_GT(last_drift, 1.0) << name;
+    EXPECT_LT(last_drift, 20.0) << name;
+  }
+}
+
+TEST(NescCheckCases, ACalmWindBlockFliesCase6BitForBit) {
+  json doc = nesc_scenario("nesc-06");
+  doc["wind"] = {{"altitude_ft", {0, 30000}}, {"speed_fps", {0, 0}}, {"from_deg", {270, 90}}};
+  const FreeFlightResult a = run("nesc-06");
+  const FreeFlightResult b = simulate_free_flight(free_flight_from_json(doc, "calm").scenario);
+  ASSERT_EQ(a.samples.size(), b.samples.size());
+  for (std::size_t k = 0; k < a.samples.size(); ++k) {
+    EXPECT_EQ(a.samples[k].altitude_msl_ft, b.samples[k].altitude_msl_ft);
+    EXPECT_EQ(a.samples[k].v_east_fps, b.samples[k].v_east_fps);
+    EXPECT_EQ(a.samples[k].v_down_fps, b.samples[k].v_down_fps);
+    EXPECT_EQ(a.samples[k].q_psf, b.samples[k].q_psf);
+  }
+  // The launch scenario's rules: a profile whose lengths differ is refused, naming the field.
+  doc["wind"] = {{"altitude_ft", {0, 30000}}, {"speed_fps", {10}}, {"from_deg", {270, 90}}};
+  try {
+    free_flight_from_json(doc, "w");
+    FAIL() << "accepted";
+  } catch (const ValidationError& e) {
+    ASSERT_FALSE(e.errors().empty());
+    EXPECT_EQ(e.errors()[0].path, "/wind/speed_fps");
+  }
+  doc["wind"] = {{"speed_fps", {10}}, {"gust_fps", 3}};
+  try {
+    free_flight_from_json(doc, "w");
+    FAIL() << "accepted";
+  } catch (const ValidationError& e) {
+    std::set<std::string> paths;
+    for (const auto& f : e.errors()) paths.insert(f.path);
+    EXPECT_TRUE(paths.count("/wind/gust_fps")) << describe(e);
+  }
+}
+
 TEST(FreeFlightJson, CanonicalRoundTripsAndNamesEveryBadField) {
   const json doc = nesc_scenario("nesc-09");
   const LoadedFreeFlight a = free_flight_from_json(doc, "a");
