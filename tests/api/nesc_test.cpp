@@ -81,6 +81,17 @@ const std::vector<Quantity> kQuantities = {
     {"bodyAngularRateWrtEi_deg_s_Yaw", &FreeFlightSample::r_deg_s, 0.01, false, false},
 };
 
+// The paths of a document's errors (none: accepted).
+std::set<std::string> error_paths(const json& doc) {
+  std::set<std::string> paths;
+  try {
+    free_flight_from_json(doc, "t");
+  } catch (const ValidationError& e) {
+    for (const auto& f : e.errors()) paths.insert(f.path);
+  }
+  return paths;
+}
+
 FreeFlightResult run(const std::string& name) {
   const LoadedFreeFlight sc = free_flight_from_json(nesc_scenario(name), name);
   return simulate_free_flight(sc.scenario);
@@ -277,22 +288,9 @@ TEST(NescCheckCases, ACalmWindBlockFliesCase6BitForBit) {
   }
   // The launch scenario's rules: a profile whose lengths differ is refused, naming the field.
   doc["wind"] = {{"altitude_ft", {0, 30000}}, {"speed_fps", {10}}, {"from_deg", {270, 90}}};
-  try {
-    free_flight_from_json(doc, "w");
-    FAIL() << "accepted";
-  } catch (const ValidationError& e) {
-    ASSERT_FALSE(e.errors().empty());
-    EXPECT_EQ(e.errors()[0].path, "/wind/speed_fps");
-  }
-  doc["wind"] = {{"speed_fps", {10}}, {"gust_fps", 3}};
-  try {
-    free_flight_from_json(doc, "w");
-    FAIL() << "accepted";
-  } catch (const ValidationError& e) {
-    std::set<std::string> paths;
-    for (const auto& f : e.errors()) paths.insert(f.path);
-    EXPECT_TRUE(paths.count("/wind/gust_fps")) << describe(e);
-  }
+  EXPECT_EQ(error_paths(doc), std::set<std::string>{"/wind/speed_fps"});
+  doc["wind"] = {{"altitude_ft", {0}}, {"speed_fps", {10}}, {"from_deg", {270}}, {"gust_fps", 3}};
+  EXPECT_EQ(error_paths(doc), std::set<std::string>{"/wind/gust_fps"});
 }
 
 TEST(FreeFlightJson, CanonicalRoundTripsAndNamesEveryBadField) {
@@ -308,15 +306,9 @@ TEST(FreeFlightJson, CanonicalRoundTripsAndNamesEveryBadField) {
   bad["earth"]["model"] = "flat";
   bad["integrator"] = "euler";
   bad["body"]["aero"]["cmalpha"] = 1;
-  try {
-    free_flight_from_json(bad, "bad.json");
-    FAIL() << "accepted";
-  } catch (const ValidationError& e) {
-    std::set<std::string> paths;
-    for (const auto& f : e.errors()) paths.insert(f.path);
-    EXPECT_EQ(paths, (std::set<std::string>{"/body/mass_slug", "/initial/v_ned_fps", "/earth/model",
-                                            "/integrator", "/body/aero/cmalpha"}));
-  }
+  EXPECT_EQ(error_paths(bad),
+            (std::set<std::string>{"/body/mass_slug", "/initial/v_ned_fps", "/earth/model",
+                                   "/integrator", "/body/aero/cmalpha"}));
   json tensor = doc;
   tensor["body"]["inertia_slug_ft2"]["izz"] = 10.0;  // 10 > 3.6 + 3.6
   EXPECT_THROW(free_flight_from_json(tensor, "t"), ValidationError);
