@@ -268,6 +268,12 @@ void Store::enqueue(Op op) {
   cv_.notify_one();
 }
 
+void Store::observe(std::function<void(const BatchReport&)> observer) {
+  auto p = std::make_shared<const std::function<void(const BatchReport&)>>(std::move(observer));
+  std::lock_guard lock(mutex_);
+  observer_ = std::move(p);
+}
+
 std::size_t Store::queued() const {
   std::lock_guard lock(mutex_);
   return queue_.size();
@@ -402,9 +408,18 @@ void Store::writer_loop() {
       queue_.pop_front();
     }
     const bool last_chance = stopping_;
+    const auto observer = observer_;
     lock.unlock();
     space_cv_.notify_all();
+    const auto started = std::chrono::steady_clock::now();
     const auto errors = commit(batch);
+    if (observer) {
+      const auto failed = static_cast<std::size_t>(
+          std::count_if(errors.begin(), errors.end(), [](const auto& e) { return e.has_value(); }));
+      (*observer)(
+          {batch.size(), failed,
+           std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count()});
+    }
     std::vector<Op> again;  // final states, retried after a storage failure
     std::optional<OpError> failure;
     for (std::size_t i = 0; i < batch.size(); ++i) {

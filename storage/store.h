@@ -89,6 +89,12 @@ std::string now_iso8601();
 // that writes) never waits.
 constexpr std::size_t kMaxQueuedWrites = 16384;
 
+// One transaction of the writer (Store::observe): its writes, those that failed, its wall time.
+struct BatchReport {
+  std::size_t writes = 0, failed = 0;
+  double seconds = 0;
+};
+
 class Store {
  public:
   explicit Store(const std::string& path, std::size_t max_queued = kMaxQueuedWrites);
@@ -136,6 +142,9 @@ class Store {
   void flush();
   // Writes queued now, not yet taken by the writer (at most max_queued, the constructor's).
   std::size_t queued() const;
+  // Called on the writer thread after each batch, from the next one on (the server's metrics:
+  // storage knows nothing of them); replaces the one before.
+  void observe(std::function<void(const BatchReport&)> observer);
 
   // ---- reads ----
   std::optional<RunRecord> run(std::int64_t id);
@@ -205,6 +214,7 @@ class Store {
   std::condition_variable cv_;
   std::condition_variable space_cv_;  // the writer took a batch: room in the queue
   std::deque<Op> queue_;
+  std::shared_ptr<const std::function<void(const BatchReport&)>> observer_;
   bool stopping_ = false;
   std::thread writer_;
 

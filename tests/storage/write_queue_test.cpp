@@ -9,8 +9,10 @@
 #include <atomic>
 #include <chrono>
 #include <filesystem>
+#include <mutex>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "storage/store.h"
 
@@ -77,6 +79,52 @@ TEST_F(WriteQueue, AProducerWaitsWhileTheWriterIsBlockedAndNothingIsDropped) {
     EXPECT_EQ(back[static_cast<std::size_t>(i)].seq, i);
     EXPECT_EQ(back[static_cast<std::size_t>(i)].t_s, i * 0.5);
   }
+}
+
+// The observer hook (Store::observe, the server's lass_storage_* metrics): one report per
+// transaction with its writes, those that failed and its time; a write the writer cannot commit
+// (another connection holds the lock past the busy timeout) is reported failed.
+TEST_F(WriteQueue, TheObserverSeesEveryBatchAndItsFailedWrites) {
+  Store store(db());
+  std::mutex m;
+  std::vector<BatchReport> reports;
+  store.observe([&](const BatchReport& r) {
+    std::lock_guard lock(m);
+    reports.push_back(r);
+  });
+  const auto run = store.create_run("t", "{}", "h", "v");
+  for (int i = 0; i < 10; ++i) store.add_sample(run, i, sample_at(i));
+  store.flush();
+  {
+    std::lock_guard lock(m);
+    std::size_t writes = 0;
+    for (const auto& r : reports) {
+      writes += r.writes;
+      EXPECT_EQ(r.failed, 0u);
+      EXPECT_GE(r.seconds, 0.0);
+      EXPECT_LT(r.seconds, 5.0);
+    }
+    EXPECT_EQ(writes, 12u);  // the insert, ten samples, flush()'s own no-op write
+  }
+
+  sqlite3* other = nullptr;
+  ASSERT_EQ(sqlite3_open(db().c_str(), &other), SQLITE_OK);
+  ASSERT_EQ(sqlite3_exec(other, "BEGIN IMMEDIATE", nullptr, nullptr, nullptr), SQLITE_OK);
+  store.add_sample(run, 10, sample_at(10));
+  const auto deadline = std::chrono::steady_clock::now() + 20s;
+  BatchReport failed;
+  while (failed.failed == 0 && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(50ms);
+    std::lock_guard lock(m);
+    for (const auto& r : reports)
+      if (r.failed > 0) failed = r;
+  }
+  ASSERT_EQ(sqlite3_exec(other, "COMMIT", nullptr, nullptr, nullptr), SQLITE_OK);
+  sqlite3_close(other);
+  EXPECT_EQ(failed.failed, 1u);
+  EXPECT_EQ(failed.writes, 1u);
+  EXPECT_GE(failed.seconds, 1.0);  // it waited for the lock (busy timeout)
+  EXPECT_TRUE(store.run_write_failed(run).has_value());
 }
 
 }  // namespace
