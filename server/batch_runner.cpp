@@ -5,6 +5,8 @@
 #include <utility>
 #include <vector>
 
+#include "server/metrics.h"
+
 namespace lass::server {
 
 using Clock = std::chrono::steady_clock;
@@ -67,8 +69,9 @@ BatchRunner::Cancel BatchRunner::cancel(std::int64_t id) {
   std::lock_guard lock(mutex_);
   for (auto q = queue_.begin(); q != queue_.end(); ++q) {
     if (q->id != id) continue;
-    queue_.erase(q);
+    metrics::service().sweeps.inc({q->kind, "cancelled"});
     store_.update_sweep(id, "cancelled", 0.0, "", "cancelled before it started");
+    queue_.erase(q);
     return Cancel::kCancelled;
   }
   if (id == 0 || id != running_id_) return Cancel::kNotActive;
@@ -134,6 +137,7 @@ void BatchRunner::execute(const Job& job) {
   // finds no running batch; the stored row then already has its final state queued.
   std::lock_guard lock(mutex_);
   running_id_ = 0;
+  metrics::service().sweeps.inc({job.kind, status});  // before the commit a client may read
   store_.update_sweep(job.id, status, fraction, result, error);
 }
 

@@ -1,12 +1,13 @@
-// The service's own resources: health, the OpenAPI document, the telemetry dictionary and the
-// built-in scenarios. All cheap and storage-free: they answer on the I/O threads, so health
-// stays prompt while the blocking pool is busy.
+// The service's own resources: health, the metrics, the OpenAPI document, the telemetry
+// dictionary and the built-in scenarios. All cheap and storage-free: they answer on the I/O
+// threads, so health and metrics stay prompt while the blocking pool is busy.
 #include <algorithm>
 
 #include "api/powered_flight_cache.h"
 #include "api/result_json.h"
 #include "api/scenario_json.h"
 #include "api/telemetry.h"
+#include "server/metrics.h"
 #include "server/routes.h"
 
 namespace lass::server {
@@ -31,6 +32,8 @@ void Routes::add_meta_routes() {
                                                   {"capacity", cache.capacity()}}}});
       },
       io);
+  router_.add(
+      http::verb::get, "/metrics", [this](const Call&) { return metrics_response(); }, io);
   router_.add(
       http::verb::get, "/api/openapi.json",
       [](const Call&) {
@@ -65,6 +68,20 @@ void Routes::add_meta_routes() {
         return json_response(http::status::ok, api::builtin_scenario(name));
       },
       io);
+}
+
+// The gauges of state are read now; the counters moved with the work (server/metrics.h).
+Response Routes::metrics_response() const {
+  auto& m = metrics::service();
+  m.runs_running.set(runs_.running());
+  m.runs_queued.set(runs_.queued());
+  m.runs_queue_limit.set(static_cast<double>(options_.max_queue));
+  m.workers.set(runs_.workers());
+  m.storage_queue_depth.set(static_cast<double>(store_.queued()));
+  Response r{http::status::ok, 11};
+  r.set(http::field::content_type, "text/plain; version=0.0.4; charset=utf-8");
+  r.body() = m.render();
+  return r;
 }
 
 }  // namespace lass::server

@@ -26,7 +26,7 @@ void Router::add(http::verb method, const std::string& pattern, Handler handler,
   std::stringstream ss(pattern);
   for (std::string seg; std::getline(ss, seg, '/');)
     if (!seg.empty()) segments.push_back(seg);
-  routes_.push_back({method, std::move(segments), std::move(handler), exec});
+  routes_.push_back({method, std::move(segments), std::move(handler), exec, pattern});
 }
 
 const Route& Router::match(http::verb method, const Target& target,
@@ -43,6 +43,13 @@ const Route& Router::match(http::verb method, const Target& target,
       http::status::method_not_allowed, "Method not allowed",
       std::string(http::to_string(method)) + " is not allowed here (allowed: " + allow + ")",
       nullptr, allow};
+}
+
+const std::string* Router::pattern(const Target& target) const {
+  std::vector<std::string> params;
+  for (const auto& r : routes_)
+    if (matches(r.pattern, target.segments, params)) return &r.text;
+  return nullptr;
 }
 
 }  // namespace lass::server

@@ -30,6 +30,7 @@ struct Route {
   std::vector<std::string> pattern;  // segments; "{...}" captures
   Handler handler;
   Exec exec;
+  std::string text;  // the pattern as added ("/api/runs/{id}"): the metrics' route label
 };
 
 class Router {
@@ -39,6 +40,8 @@ class Router {
   // The route of a request (HEAD takes GET's), its captures in `params`; throws HttpError 404/405.
   const Route& match(http::verb method, const Target& target,
                      std::vector<std::string>& params) const;
+  // The pattern of the first route whose path matches, under any method (nullptr: none).
+  const std::string* pattern(const Target& target) const;
 
  private:
   std::vector<Route> routes_;

@@ -24,6 +24,24 @@ Routes::Routes(storage::Store& store, Hub& hub, RunManager& runs, const ServerOp
   add_study_routes();
 }
 
+namespace {
+
+// The routed paths: /api/... and /metrics; any other path is a dashboard file.
+bool routed(const Target& t) {
+  return !t.segments.empty() &&
+         (t.segments[0] == "api" || (t.segments.size() == 1 && t.segments[0] == "metrics"));
+}
+
+}  // namespace
+
+std::string Routes::route_label(std::string_view target) const {
+  const auto t = parse_target(target);
+  if (!t) return "unmatched";
+  if (!routed(*t)) return "static";
+  const std::string* pattern = router_.pattern(*t);
+  return pattern ? *pattern : "unmatched";
+}
+
 std::optional<std::int64_t> Routes::telemetry_target(const std::string& target) {
   const auto t = parse_target(target);
   if (t && t->segments.size() == 4 && t->segments[0] == "api" && t->segments[1] == "runs" &&
@@ -38,7 +56,7 @@ bool Routes::refused(const Request& req) const {
 
 Exec Routes::exec_of(const Request& req) const {
   const auto t = parse_target(req.target());
-  if (!t || t->segments.empty() || t->segments[0] != "api") return Exec::kBlockingPool;  // files
+  if (!t || !routed(*t)) return Exec::kBlockingPool;  // files
   try {
     std::vector<std::string> params;
     return router_.match(req.method(), *t, params).exec;
@@ -97,7 +115,7 @@ Response Routes::route(const Request& req, const std::string& client) const {
     return std::move(*refused);
   const auto t = parse_target(req.target());
   if (!t) bad_request("the request target is not a valid origin-form URL (RFC 9112 3.2.1)");
-  if (t->segments.empty() || t->segments[0] != "api") return static_file(req, *t);
+  if (!routed(*t)) return static_file(req, *t);
 
   std::vector<std::string> params;
   const Route& r = router_.match(req.method(), *t, params);

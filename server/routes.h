@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <string_view>
 
 #include "api/json_reader.h"
 #include "server/batch_runner.h"
@@ -56,6 +57,9 @@ class Routes {
   std::optional<StreamedResponse> stream(const Request& req) const;
   // Where handle(req) may run (Router's Exec); a request that fails early runs anywhere.
   Exec exec_of(const Request& req) const;
+  // The route label of a request's metrics (server/metrics.h): its route's pattern
+  // ("/api/runs/{id}"), "static" for the dashboard's files, "unmatched" for anything else.
+  std::string route_label(std::string_view target) const;
   // Run id of a /api/runs/{id}/telemetry target (nullopt otherwise).
   static std::optional<std::int64_t> telemetry_target(const std::string& target);
   // The run document of GET /api/runs/{id}.
@@ -66,6 +70,7 @@ class Routes {
  private:
   Response route(const Request& req, const std::string& client) const;
   void add_meta_routes();
+  Response metrics_response() const;  // GET /metrics (meta_routes.cpp)
   void add_run_routes();
   void add_sample_routes();
   void add_sweep_routes();

@@ -7,6 +7,7 @@
 #include "api/result_json.h"
 #include "core/sequencer.h"
 #include "server/abort_region.h"
+#include "server/metrics.h"
 
 namespace lass::server {
 
@@ -146,10 +147,11 @@ void RunManager::worker_loop() {
       ++running_by_client_[job.req.client];
     }
     ++running_;
+    const auto started = Clock::now();
     try {
-      execute(job);
+      execute(job, started);
     } catch (...) {  // whatever escapes a run ends that run, never the worker (nor the server)
-      finish(job.id, "failed", "", "internal error in the worker");
+      finish(job.id, "failed", "", "internal error in the worker", started);
     }
     close_commands(*job.control);
     --running_;
@@ -183,14 +185,19 @@ void RunManager::close_commands(RunControl& c) {
 }
 
 void RunManager::finish(std::int64_t id, const std::string& status, const std::string& result_json,
-                        const std::string& error) {
+                        const std::string& error, std::optional<Clock::time_point> started) {
+  // Counted before the store commits it: a client that reads the final state finds it counted.
+  auto& m = metrics::service();
+  m.runs.inc({status});
+  if (started)
+    m.run_duration.observe(std::chrono::duration<double>(Clock::now() - *started).count());
   if (auto ch = hub_.find(id)) ch->close(status);
   // The channel stays until the final state is committed: a client joining meanwhile reads the
   // channel, one joining later reads the store; neither misses a frame.
   store_.finish_run(id, status, result_json, error, [this, id] { hub_.erase(id); });
 }
 
-void RunManager::execute(Job& job) {
+void RunManager::execute(Job& job, Clock::time_point started) {
   const std::int64_t id = job.id;
   auto channel = hub_.create(id);
   store_.mark_running(id);
@@ -242,11 +249,12 @@ void RunManager::execute(Job& job) {
     while (!sim.done()) {
       if (control.cancel.load()) {
         finish(id, stopping_ ? "interrupted" : "cancelled", "",
-               stopping_ ? "the server stopped during the run" : "cancelled during the run");
+               stopping_ ? "the server stopped during the run" : "cancelled during the run",
+               started);
         return;
       }
       if (auto lost = store_.run_write_failed(id)) {  // telemetry already lost: do not go on
-        finish(id, "failed", "", "the run's telemetry could not be stored: " + *lost);
+        finish(id, "failed", "", "the run's telemetry could not be stored: " + *lost, started);
         return;
       }
       take_command(control, sim);
@@ -275,11 +283,11 @@ void RunManager::execute(Job& job) {
     }
     const json result = api::result_to_json(sim.result(), sc, /*with_samples=*/false);
     store_.set_progress(id, sim.time_s(), 1.0);
-    finish(id, result.value("status", "completed"), result.dump(), "");
+    finish(id, result.value("status", "completed"), result.dump(), "", started);
   } catch (const std::exception& e) {
-    finish(id, "failed", "", std::string("simulation error: ") + e.what());
+    finish(id, "failed", "", std::string("simulation error: ") + e.what(), started);
   } catch (...) {
-    finish(id, "failed", "", "simulation error: an exception of unknown type");
+    finish(id, "failed", "", "simulation error: an exception of unknown type", started);
   }
 }
 

@@ -114,11 +114,14 @@ class RunManager {
   void worker_loop();
   // The oldest queued job whose client is under per_client_limit() (queue_.end(): none).
   std::deque<Job>::iterator next_job();
-  void execute(Job& job);
+  void execute(Job& job, std::chrono::steady_clock::time_point started);
   // The run has ended: no more commands; one still waiting is refused.
   static void close_commands(RunControl& c);
+  // The run's final state: closes its channel, counts it (server/metrics.h; `started`: when a
+  // worker took it, nullopt for one that never ran) and stores it.
   void finish(std::int64_t id, const std::string& status, const std::string& result_json,
-              const std::string& error);
+              const std::string& error,
+              std::optional<std::chrono::steady_clock::time_point> started = std::nullopt);
 
   storage::Store& store_;
   Hub& hub_;

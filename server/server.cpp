@@ -14,6 +14,7 @@
 
 #include "api/result_json.h"
 #include "server/log.h"
+#include "server/metrics.h"
 
 namespace lass::server {
 
@@ -97,10 +98,13 @@ class WsSession : public Listener, public std::enable_shared_from_this<WsSession
         run_id_(run_id),
         connection_(std::move(connection)),
         ws_slot_(std::move(ws)) {
+    metrics::service().telemetry_clients.inc();
     beast::error_code ignored;
     beast::get_lowest_layer(ws_).socket().set_option(
         net::socket_base::send_buffer_size(kWsSendBuffer), ignored);
   }
+
+  ~WsSession() override { metrics::service().telemetry_clients.inc(-1); }
 
   void start(Request req) {
     ws_.set_option(websocket::stream_base::timeout::suggested(beast::role_type::server));
@@ -245,7 +249,11 @@ class WsSession : public Listener, public std::enable_shared_from_this<WsSession
     // A replay is read as the client takes it: it has no live frames to fall behind.
     if (!replay_ && !overflow_ && !ended_ && behind > ctx_.options.ws_max_lag) overflow_ = true;
     if (writing_) return;
-    if (overflow_) return close(websocket::close_code::try_again_later, "client too slow");
+    if (overflow_) {
+      metrics::service().clients_dropped.inc();
+      metrics::service().frames_dropped.inc(static_cast<double>(behind));
+      return close(websocket::close_code::try_again_later, "client too slow");
+    }
     if (shutdown_ && !ended_)
       return close(websocket::close_code::service_restart, "server stopping");
     if (pending_text_) return write(std::move(pending_text_), nullptr);
@@ -425,7 +433,7 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
       return send(std::move(res));
     }
     stream_.expires_never();
-    log_request(method_, target_, 101, 0, elapsed_ms());
+    answered(101, 0);
     std::make_shared<WsSession>(stream_.release_socket(), ctx_, run_id, std::move(*slot_),
                                 std::move(*ws))
         ->start(std::move(req));
@@ -474,8 +482,7 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
         if (!more) {
           return net::async_write(self->stream_, beast::http::make_chunk_last(),
                                   [self, st, keep, sent](beast::error_code ec, std::size_t) {
-                                    log_request(self->method_, self->target_, st->head.result_int(),
-                                                sent, self->elapsed_ms());
+                                    self->answered(st->head.result_int(), sent);
                                     if (ec || !keep) return self->close();
                                     self->do_read();
                                   });
@@ -523,7 +530,20 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
 
   void log(const Response& res, beast::error_code ec) {
     if (ec) spdlog::debug("{} {}: write failed: {}", method_, target_, ec.message());
-    log_request(method_, target_, res.result_int(), res.body().size(), elapsed_ms());
+    answered(res.result_int(), res.body().size());
+  }
+
+  // Every answered request: its log line and its metrics, by the route's pattern (never the
+  // path: the labels stay few) and the method (one the client made up is "other").
+  void answered(unsigned status, std::size_t bytes) {
+    const double ms = elapsed_ms();
+    log_request(method_, target_, status, bytes, ms);
+    const bool known = beast::http::string_to_verb(method_) != beast::http::verb::unknown;
+    const std::string method = known ? method_ : "other";
+    const std::string route = ctx_.routes.route_label(target_);
+    auto& m = metrics::service();
+    m.http_requests.inc({method, route, std::to_string(status)});
+    m.http_duration.observe({method, route}, ms / 1000);
   }
 
   double elapsed_ms() const {
@@ -631,6 +651,11 @@ int serve(const ServerOptions& opts, std::ostream& out) {
     options.workers = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
 
   storage::Store store(options.db);
+  store.observe([](const storage::BatchReport& r) {
+    auto& m = metrics::service();
+    m.storage_write.observe(r.seconds);
+    if (r.failed > 0) m.storage_errors.inc(static_cast<double>(r.failed));
+  });
   // A live run's channel keeps what a client may lag behind, and at least the default.
   Hub hub(std::max(Hub::kDefaultKeepFrames, options.ws_max_lag + 1));
   RunManager runs(store, hub, options.workers, options.max_queue, options.faults,

@@ -129,7 +129,7 @@ def check(response, path, method, status):
         return None
     ctype = response.headers["Content-Type"].split(";")[0]
     assert ctype in spec["content"], (ctype, list(spec["content"]))
-    if ctype == "text/csv":
+    if ctype in ("text/csv", "text/plain"):
         return response.text
     body = response.json()
     schema = dict(spec["content"][ctype]["schema"])
