@@ -11,6 +11,7 @@ import requests
 import websockets
 
 from conftest import OPENAPI, ROOT, check
+from test_faults import unprivileged_dir  # noqa: F401 (a fixture)
 
 CONTENT_TYPE = "text/plain; version=0.0.4; charset=utf-8"
 # The nominal flight, unpaced: completed in a fraction of a second.
@@ -288,3 +289,31 @@ def test_every_metric_is_documented_with_its_type(server):
     rows = dict(re.findall(r"^\| `(\w+)` \| (\w+) \|", section, re.M))
     fams = scrape(server)
     assert {f: fams[f]["type"] for f in fams} == rows
+
+
+def test_storage_errors_are_counted(start_server, unprivileged_dir):
+    """A read-only archive (made across a restart, as test_faults.py does): every write that
+    fails is counted in lass_storage_errors_total, the alert rule's counter."""
+    d, uid = unprivileged_dir
+    db = d / "ro.db"
+    s = start_server("--workers", "2", db=db, uid=uid)
+    assert s.wait_run(s.post("/api/runs", QUICK).json()["id"])["status"] == "completed"
+    assert s.stop() == 0
+    try:
+        for p in d.glob("ro.db*"):
+            p.chmod(0o444)
+        s = start_server("--workers", "2", db=db, uid=uid)
+        session = requests.Session()  # one connection: each POST is counted before the scrape
+        assert value(scrape(s, session), "lass_storage_errors_total") == 0
+        for _ in range(3):
+            r = session.post(s.url + "/api/runs", json=QUICK, timeout=30,
+                             headers={"Content-Type": "application/json"})
+            assert r.status_code == 503
+        after = scrape(s, session)
+    finally:
+        for p in d.glob("ro.db*"):
+            p.chmod(0o644)
+    assert value(after, "lass_storage_errors_total") == 3
+    assert value(after, "lass_http_requests_total", method="POST", route="/api/runs",
+                 code="503") == 3
+    assert value(after, "lass_runs_total", status="failed") == 0  # no run was made
