@@ -4,6 +4,7 @@ counters that move exactly with the work done."""
 import asyncio
 import math
 import re
+import socket
 import time
 
 import pytest
@@ -12,6 +13,7 @@ import websockets
 
 from conftest import OPENAPI, ROOT, check
 from test_faults import unprivileged_dir  # noqa: F401 (a fixture)
+from test_telemetry import collect
 
 CONTENT_TYPE = "text/plain; version=0.0.4; charset=utf-8"
 # The nominal flight, unpaced: completed in a fraction of a second.
@@ -317,3 +319,22 @@ def test_storage_errors_are_counted(start_server, unprivileged_dir):
     assert value(after, "lass_http_requests_total", method="POST", route="/api/runs",
                  code="503") == 3
     assert value(after, "lass_runs_total", status="failed") == 0  # no run was made
+
+
+def test_a_slow_telemetry_client_is_counted_with_the_frames_it_missed(start_server):
+    """As test_telemetry.py's slow client: closed with 1013 once more than --ws-max-lag frames
+    wait for it; those frames are counted as dropped."""
+    s = start_server("--ws-max-lag", "8")
+    rid = s.post("/api/runs", {"realtime_factor": 100}).json()["id"]
+    s.wait_run(rid, statuses=("running",))
+    host, port = s.authority.split(":")
+    slow_sock = socket.socket()
+    slow_sock.setsockopt(socket.SOL_SOCKET, socket.SO_RCVBUF, 2048)  # little room in the kernel
+    slow_sock.connect((host, int(port)))
+    _, code = asyncio.run(collect(f"{s.ws_url}/api/runs/{rid}/telemetry", read_delay=0.05,
+                                  sock=slow_sock))
+    assert code == 1013
+    fams = scrape(s)
+    assert value(fams, "lass_telemetry_clients_dropped_total") == 1
+    assert value(fams, "lass_telemetry_frames_dropped_total") > 8
+    s.post(f"/api/runs/{rid}/cancel")
