@@ -4,7 +4,9 @@ counters that move exactly with the work done."""
 import asyncio
 import math
 import re
+import shutil
 import socket
+import subprocess
 import time
 
 import pytest
@@ -338,3 +340,75 @@ def test_a_slow_telemetry_client_is_counted_with_the_frames_it_missed(start_serv
     assert value(fams, "lass_telemetry_clients_dropped_total") == 1
     assert value(fams, "lass_telemetry_frames_dropped_total") > 8
     s.post(f"/api/runs/{rid}/cancel")
+
+
+PROMTOOL = shutil.which("promtool")  # Debian's prometheus package (scripts/setup)
+needs_promtool = pytest.mark.skipif(PROMTOOL is None, reason="no promtool (apt install prometheus)")
+
+
+def docs_yaml():
+    """The YAML blocks of docs/operations.md's Metrics section: the scrape config, the rules."""
+    docs = (ROOT / "docs" / "operations.md").read_text()
+    section = docs.split("## Metrics", 1)[1].split("\n## ", 1)[0]
+    blocks = re.findall(r"```yaml\n(.*?)```", section, re.S)
+    assert len(blocks) == 2, blocks
+    return blocks
+
+
+def promtool(*args, stdin=None):
+    r = subprocess.run([PROMTOOL, *args], input=stdin, capture_output=True, text=True, timeout=60)
+    assert r.returncode == 0, r.stdout + r.stderr
+    return r.stdout
+
+
+@needs_promtool
+def test_promtool_accepts_the_exposition(server):
+    rid = server.post("/api/runs", QUICK).json()["id"]
+    server.wait_run(rid)
+    promtool("check", "metrics", stdin=server.get("/metrics").text)
+
+
+@needs_promtool
+def test_the_documented_scrape_config_and_alert_rules_are_valid_and_fire(tmp_path):
+    """promtool checks the docs' prometheus.yml and rules, then runs the rules on made-up series:
+    the queue alert fires after 5 minutes at >= 90 % of the limit, not before nor below it; the
+    storage alert fires while errors grow and ends when they stop."""
+    config, rules = docs_yaml()
+    (tmp_path / "prometheus.yml").write_text(config)
+    promtool("check", "config", str(tmp_path / "prometheus.yml"))
+    (tmp_path / "rules.yml").write_text(rules)
+    promtool("check", "rules", str(tmp_path / "rules.yml"))
+    # Annotations quote $value (extrapolated by increase()): the unit test compares labels only.
+    bare = re.sub(r"\n( +)annotations:\n(?:\1 +.*\n)*", "\n", rules)
+    assert "annotations" not in bare and "alert: LassStorageErrors" in bare
+    (tmp_path / "bare.yml").write_text(bare)
+    (tmp_path / "test.yml").write_text("""
+rule_files: [bare.yml]
+evaluation_interval: 1m
+tests:
+  - interval: 1m
+    input_series:
+      - series: 'lass_runs_queued{instance="full"}'
+        values: '0 60x15'
+      - series: 'lass_runs_queue_limit{instance="full"}'
+        values: '64x16'
+      - series: 'lass_runs_queued{instance="busy"}'
+        values: '40x16'
+      - series: 'lass_runs_queue_limit{instance="busy"}'
+        values: '64x16'
+      - series: 'lass_storage_errors_total{instance="full"}'
+        values: '0 0 0 2 2 2 2 2 2 2 2 2 2 2 2 2'
+    alert_rule_test:
+      - {eval_time: 4m, alertname: LassRunQueueSaturated, exp_alerts: []}
+      - eval_time: 7m
+        alertname: LassRunQueueSaturated
+        exp_alerts: [{exp_labels: {severity: warning, instance: full}}]
+      - eval_time: 2m
+        alertname: LassStorageErrors
+        exp_alerts: []
+      - eval_time: 5m
+        alertname: LassStorageErrors
+        exp_alerts: [{exp_labels: {severity: critical, instance: full}}]
+      - {eval_time: 15m, alertname: LassStorageErrors, exp_alerts: []}
+""")
+    assert "SUCCESS" in promtool("test", "rules", str(tmp_path / "test.yml"))
