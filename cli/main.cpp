@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   lass::cli::add_schema_command(app, exit_code);
   lass::cli::add_burnout_fit_command(app, exit_code);
   lass::cli::add_serve_command(app, exit_code);
+  lass::cli::add_backup_command(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
