@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "api/errors.h"
+#include "api/install_paths.h"
 #include "api/json_reader.h"
 #include "core/constants.h"
 #include "core/earth.h"
@@ -16,9 +17,7 @@ namespace lass::api {
 using nlohmann::json;
 
 std::string builtin_sites_path() {
-  const char* env = std::getenv("LASS_DATA_DIR");
-  const std::string dir = env && *env ? env : LASS_DATA_DIR;
-  return dir + "/sites/landing-sites.json";
+  return data_dir() + "/sites/landing-sites.json";
 }
 
 namespace {

@@ -10,7 +10,7 @@
 
 namespace lass::api {
 
-// Path of the built-in list; LASS_DATA_DIR in the environment overrides the data folder.
+// Path of the built-in list, in api::data_dir() (api/install_paths.h).
 std::string builtin_sites_path();
 
 // The built-in list, read once (a missing or malformed file is a ValidationError naming it).

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "api/errors.h"
+#include "api/install_paths.h"
 #include "api/json_reader.h"
 #include "core/aero.h"
 #include "core/constants.h"
@@ -416,9 +417,7 @@ json surfaces_summary(const Aerosurfaces& s) {
 }  // namespace
 
 std::string builtin_vehicle_path() {
-  const char* env = std::getenv("LASS_DATA_DIR");
-  const std::string dir = env && *env ? env : LASS_DATA_DIR;
-  return dir + "/vehicles/lass-161c.json";
+  return data_dir() + "/vehicles/lass-161c.json";
 }
 
 Vehicle vehicle_from_json(const json& doc, const std::string& source) {

@@ -9,8 +9,8 @@
 
 namespace lass::api {
 
-// Path of the built-in data set (data/vehicles/lass-161c.json). LASS_DATA_DIR in the environment
-// overrides the data folder compiled in.
+// Path of the built-in data set (data/vehicles/lass-161c.json), in api::data_dir()
+// (api/install_paths.h: LASS_DATA_DIR, the installed share/lass/data, or the source tree's).
 std::string builtin_vehicle_path();
 
 // Parses and validates a vehicle document; throws ValidationError naming `source`.

@@ -12,5 +12,4 @@ target_include_directories(lass_server PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(lass_server PUBLIC lass_storage lass_api Boost::headers Boost::url
                                          spdlog::spdlog Threads::Threads)
 target_compile_definitions(lass_server PUBLIC BOOST_ASIO_NO_DEPRECATED)
-target_compile_definitions(lass_server PRIVATE LASS_WEB_ROOT="${CMAKE_SOURCE_DIR}/web")
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/api/openapi.json)

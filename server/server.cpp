@@ -12,6 +12,7 @@
 #include <set>
 #include <thread>
 
+#include "api/install_paths.h"
 #include "api/result_json.h"
 #include "server/log.h"
 
@@ -622,7 +623,7 @@ class Acceptor final : public std::enable_shared_from_this<Acceptor> {
 }  // namespace
 
 std::string default_web_root() {
-  return LASS_WEB_ROOT;
+  return api::web_dir();
 }
 
 int serve(const ServerOptions& opts, std::ostream& out) {

@@ -16,7 +16,7 @@ namespace lass::server {
 
 inline constexpr std::size_t kBodyLimit = api::kRequestLimits.body_bytes;  // larger: 413
 
-// The dashboard's files in the source tree (web/).
+// The dashboard's folder, api::web_dir(): LASS_WEB_DIR, the installed share/lass/web, or web/.
 std::string default_web_root();
 
 // Runs until a signal; prints "listening on http://HOST:PORT" as the first line of `out`.
