@@ -70,6 +70,7 @@ add_subdirectory(storage)
 add_subdirectory(server)
 add_subdirectory(cli)
 add_subdirectory(web)
+include(cmake/packaging.cmake)  # install rules and `cpack -G DEB`
 if(LASS_FUZZ)
   add_subdirectory(fuzz)
 endif()

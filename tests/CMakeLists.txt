@@ -60,3 +60,16 @@ if(LASS_NODE)
     RUN_SERIAL TRUE
     TIMEOUT 600)
 endif()
+
+# The Debian package (tests/packaging, pytest): `cpack -G DEB` into a scratch folder, its
+# contents and control fields, the unit, and the unpacked lass serving from its installed layout.
+# Normal build only (like the service suites): a sanitizer build is not what is shipped.
+if(NOT LASS_SANITIZE)
+  add_test(NAME packaging
+           COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider
+                   ${CMAKE_CURRENT_SOURCE_DIR}/packaging)
+  set_tests_properties(packaging PROPERTIES
+    ENVIRONMENT "LASS_BUILD_DIR=${CMAKE_BINARY_DIR}"
+    LABELS packaging
+    TIMEOUT 300)
+endif()
