@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -117,8 +118,11 @@ TEST_F(Backup, ASteadyWriterNeitherStallsTheCopyNorBreaksIt) {
   store.flush();
   std::atomic<bool> stop{false};
   std::atomic<int> written{0};
+  // The writer gives up after 20 s: a copy that restarts at every commit would never end
+  // before it (and then fails the time bound below instead of hanging).
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(20);
   std::thread writer([&] {
-    while (!stop) {
+    while (!stop && std::chrono::steady_clock::now() < give_up) {
       completed_run(store, "during", 50);
       store.flush();
       ++written;
@@ -132,6 +136,7 @@ TEST_F(Backup, ASteadyWriterNeitherStallsTheCopyNorBreaksIt) {
   writer.join();
   EXPECT_GT(written.load(), 0);
   EXPECT_GT(s.steps, 20);
+  EXPECT_LT(s.elapsed_s, 10.0);
   EXPECT_EQ(s.integrity, "ok");
   EXPECT_GE(s.runs, 4);
   Store copy(path("copy.db"));
