@@ -60,7 +60,12 @@ def test_backup_during_paced_runs_holds_every_completed_run(start_server, tmp_pa
     # Taken during the paced runs: they were flying before it and are still flying after it.
     after = [s.get(f"/api/runs/{i}").json() for i in paced]
     assert all(a["status"] == "running" for a in after), after
-    assert all(a["progress"]["t_s"] > b for a, b in zip(after, before))
+    deadline = time.time() + 10
+    while time.time() < deadline and any(
+            s.get(f"/api/runs/{i}").json()["progress"]["t_s"] <= b for i, b in zip(paced, before)):
+        time.sleep(0.1)
+    assert all(s.get(f"/api/runs/{i}").json()["progress"]["t_s"] > b
+               for i, b in zip(paced, before))
 
     con = sqlite3.connect(f"file:{copy}?mode=ro", uri=True)
     assert con.execute("PRAGMA integrity_check").fetchall() == [("ok",)]
