@@ -154,3 +154,29 @@ def test_installed_lass_serves_the_dashboard_and_flies_from_its_own_layout(deb, 
     (share / "data/vehicles/lass-161c.json").write_text("{}")
     r = subprocess.run([*prefix, exe, "vehicle"], capture_output=True, text=True, env=env)
     assert r.returncode != 0 and str(share / "data/vehicles/lass-161c.json") in r.stderr, r.stderr
+
+
+def test_postinst_creates_the_system_user_once(deb, tmp_path):
+    """postinst configure, with adduser, getent and systemctl stubbed on PATH: the user is
+    created when missing, left alone when present; other actions do nothing."""
+    sh("dpkg-deb", "-e", str(deb), str(tmp_path / "control"))
+    postinst = str(tmp_path / "control" / "postinst")
+    stubs = tmp_path / "bin"
+    stubs.mkdir()
+    calls = tmp_path / "calls"
+    for name, status in [("adduser", 0), ("systemctl", 0), ("getent", "${GETENT_STATUS}")]:
+        (stubs / name).write_text(f'#!/bin/sh\necho "{name} $*" >> {calls}\nexit {status}\n')
+        (stubs / name).chmod(0o755)
+    env = {"PATH": f"{stubs}:/usr/bin:/bin"}
+
+    def run(*args, getent_status):
+        calls.write_text("")
+        subprocess.run(["sh", postinst, *args], env={**env, "GETENT_STATUS": str(getent_status)},
+                       check=True)
+        return [line for line in calls.read_text().splitlines() if not line.startswith("getent")]
+
+    added = run("configure", "", getent_status=2)  # no such user
+    assert any(c.startswith("adduser --system --group --home /var/lib/lass") and
+               c.endswith(" lass") for c in added), added
+    assert not [c for c in run("configure", "0.1.0", getent_status=0) if c.startswith("adduser")]
+    assert not [c for c in run("abort-upgrade", getent_status=2) if c.startswith("adduser")]
