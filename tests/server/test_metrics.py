@@ -159,11 +159,24 @@ def test_the_exposition_follows_the_grammar_after_work(server):
     assert not any(re.search(r"/\d", r) for r in routes)
 
 
+def wait_on(session, server, rid, timeout=60):
+    deadline = time.time() + timeout
+    while True:
+        doc = session.get(f"{server.url}/api/runs/{rid}", timeout=30).json()
+        if doc["status"] in ("completed", "failed", "cancelled", "interrupted"):
+            return doc
+        assert time.time() < deadline, f"run {rid} still {doc['status']}"
+        time.sleep(0.05)
+
+
 def test_counters_move_exactly_with_the_work(server):
     session = requests.Session()  # one connection: each request is counted before the next
     before = scrape(server, session)
     ids = [server.post("/api/runs", QUICK).json()["id"] for _ in range(3)]
-    docs = [server.wait_run(rid) for rid in ids]
+    # Polled on the session's connection too: a request is counted when its response has been
+    # written, and a connection reads its next request only after that, so the last poll is
+    # counted before `mid` is scraped (a poll on another connection may be counted after it).
+    docs = [wait_on(session, server, rid) for rid in ids]
     assert [d["status"] for d in docs] == ["completed"] * 3
     mid = scrape(server, session)
     assert value(mid, "lass_runs_total", status="completed") - \
