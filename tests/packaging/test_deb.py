@@ -180,3 +180,53 @@ def test_postinst_creates_the_system_user_once(deb, tmp_path):
                c.endswith(" lass") for c in added), added
     assert not [c for c in run("configure", "0.1.0", getent_status=0) if c.startswith("adduser")]
     assert not [c for c in run("abort-upgrade", getent_status=2) if c.startswith("adduser")]
+
+
+def test_dpkg_installs_and_removes_it_cleanly_in_a_scratch_root(deb, tmp_path):
+    """A real `dpkg -i`, `-r` and `--purge` into a scratch root with its own dpkg database
+    (`--instdir`, `--admindir`): the host's packages are not that database's, so their Depends are
+    forced, and the maintainer scripts run outside a chroot (the scratch root has no shell) with
+    adduser, getent and systemctl stubbed first on PATH, so the host is not touched."""
+    root = tmp_path / "root"
+    admin = root / "var/lib/dpkg"
+    for d in ("updates", "info"):
+        (admin / d).mkdir(parents=True)
+    (admin / "status").touch()
+    stubs = tmp_path / "stubs"
+    stubs.mkdir()
+    calls = tmp_path / "calls"
+    for name, status in [("adduser", 0), ("systemctl", 0), ("getent", 2)]:
+        (stubs / name).write_text(f'#!/bin/sh\necho "{name} $*" >> {calls}\nexit {status}\n')
+        (stubs / name).chmod(0o755)
+    env = {**os.environ, "PATH": f"{stubs}:{os.environ['PATH']}"}
+
+    def dpkg(*args):
+        return subprocess.run(["dpkg", f"--instdir={root}", f"--admindir={admin}",
+                               "--force-depends", "--force-script-chrootless", "--force-not-root",
+                               *args], capture_output=True, text=True, env=env)
+
+    def state():
+        r = subprocess.run(["dpkg-query", f"--admindir={admin}", "-W", "-f=${db:Status-Abbrev}",
+                            "lass"], capture_output=True, text=True)
+        return r.stdout.strip()
+
+    r = dpkg("-i", str(deb))
+    assert r.returncode == 0, r.stderr
+    assert state() == "ii"
+    assert (root / "usr/bin/lass").is_file() and (root / "lib/systemd/system/lass.service").is_file()
+    assert (root / "usr/share/lass/web/dist/app.js").is_file()
+    assert "adduser --system" in calls.read_text()  # postinst configure ran, with the stubs
+    listed = subprocess.run(["dpkg-query", f"--admindir={admin}", "-L", "lass"],
+                            capture_output=True, text=True, check=True).stdout.split()
+    assert "/usr/bin/lass" in listed and "/etc/default/lass" in listed
+    conffiles = subprocess.run(["dpkg-query", f"--admindir={admin}", "-W", "-f=${Conffiles}",
+                                "lass"], capture_output=True, text=True, check=True).stdout
+    assert "/etc/default/lass" in conffiles
+
+    r = dpkg("-r", "lass")  # removed: the binary goes, the settings (a conffile) stay
+    assert r.returncode == 0, r.stderr
+    assert state() == "rc"
+    assert not (root / "usr/bin/lass").exists() and (root / "etc/default/lass").exists()
+    r = dpkg("--purge", "lass")
+    assert r.returncode == 0, r.stderr
+    assert not (root / "etc/default/lass").exists() and state() in ("", "un")
