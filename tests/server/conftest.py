@@ -137,3 +137,25 @@ def check(response, path, method, status):
     schema["components"] = OPENAPI["components"]
     jsonschema.Draft202012Validator(schema).validate(body)
     return body
+
+
+# Abort sweeps and Monte Carlo studies: one life cycle (the server's BatchRunner).
+ENDED = ("completed", "failed", "cancelled", "interrupted")
+
+
+def wait_batch(server, collection, bid, until, timeout=120):
+    """Polls GET /api/{collection}/{id} ("sweeps" or "studies"; each response validated) until
+    until(doc); bounded."""
+    deadline = time.time() + timeout
+    while True:
+        doc = check(server.get(f"/api/{collection}/{bid}"), f"/api/{collection}/{{id}}", "GET", 200)
+        if until(doc):
+            return doc
+        assert time.time() < deadline, f"{collection} {bid} still {doc['status']} {doc['progress']}"
+        time.sleep(0.05)
+
+
+def moving(doc):
+    """A long batch caught while it runs (the test acts on it then); failing when it ended first."""
+    assert doc["status"] in ("queued", "running"), f"the long batch ended first: {doc['status']}"
+    return doc["status"] == "running" and 0 < doc["progress"]["fraction"] < 1

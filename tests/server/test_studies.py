@@ -6,11 +6,15 @@ import signal
 import subprocess
 import time
 
-from conftest import check
+from conftest import ENDED, check, moving, wait_batch
 
 LASS = os.environ["LASS_EXE"]
 
 AZIMUTH = "/scenario/launch/azimuth_deg"
+
+
+def wait_study(server, sid, until, timeout=120):
+    return wait_batch(server, "studies", sid, until, timeout)
 
 
 def dispersed(cases, seed=1, **extra):
@@ -18,26 +22,9 @@ def dispersed(cases, seed=1, **extra):
         {"path": AZIMUTH, "distribution": "normal", "sigma_fraction": 0.01}]}}
 
 
-ENDED = ("completed", "failed", "cancelled", "interrupted")
 # Long enough to be still running when a test acts on it (many seconds on two cores).
 LONG = {"scenario": dispersed(20000)}
 LONG_CASES = 20000
-
-
-def wait_study(server, sid, until, timeout=120):
-    """Polls GET /api/studies/{id} (each response validated) until until(doc); bounded."""
-    deadline = time.time() + timeout
-    while True:
-        doc = check(server.get(f"/api/studies/{sid}"), "/api/studies/{id}", "GET", 200)
-        if until(doc):
-            return doc
-        assert time.time() < deadline, f"study {sid} still {doc['status']} {doc['progress']}"
-        time.sleep(0.05)
-
-
-def moving(doc):
-    assert doc["status"] in ("queued", "running"), f"the long study ended first: {doc['status']}"
-    return doc["status"] == "running" and 0 < doc["progress"]["fraction"] < 1
 
 
 def cli(tmp_path, scenario, *args):

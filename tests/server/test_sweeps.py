@@ -5,9 +5,13 @@ import signal
 import subprocess
 import time
 
-from conftest import check
+from conftest import ENDED, check, moving, wait_batch
 
 LASS = os.environ["LASS_EXE"]
+
+
+def wait_sweep(server, sid, until, timeout=120):
+    return wait_batch(server, "sweeps", sid, until, timeout)
 
 
 def test_sweep_runs_in_the_background_and_matches_the_cli(server, tmp_path):
@@ -108,23 +112,6 @@ def test_a_sweep_created_after_reads_is_readable_and_runs_still_start(server):
 LONG = {"scenario": {"abort": {"enabled": True}}, "from_s": 5, "to_s": 420, "step_s": 0.05}
 LONG_CASES = 8301
 OUTCOMES = {"success", "miss", "loss"}
-ENDED = ("completed", "failed", "cancelled", "interrupted")
-
-
-def wait_sweep(server, sid, until, timeout=120):
-    """Polls GET /api/sweeps/{id} (each response validated) until until(doc); bounded."""
-    deadline = time.time() + timeout
-    while True:
-        doc = check(server.get(f"/api/sweeps/{sid}"), "/api/sweeps/{id}", "GET", 200)
-        if until(doc):
-            return doc
-        assert time.time() < deadline, f"sweep {sid} still {doc['status']} {doc['progress']}"
-        time.sleep(0.05)
-
-
-def moving(doc):
-    assert doc["status"] in ("queued", "running"), f"the long sweep ended first: {doc['status']}"
-    return doc["status"] == "running" and 0 < doc["progress"]["fraction"] < 1
 
 
 def check_partial(doc, status, reason):
