@@ -120,9 +120,8 @@ void BatchRunner::execute(const Job& job) {
     if (r.complete) {
       status = "completed";
     } else {
-      const std::string flown =
-          std::to_string(r.done) + " of " + std::to_string(r.total) + " cases flown";
-      fraction = r.total ? static_cast<double>(r.done) / static_cast<double>(r.total) : 0.0;
+      const std::string flown = cases_flown(r.done, r.total);
+      fraction = flown_fraction(r.done, r.total);
       std::lock_guard lock(mutex_);
       status = cancel_requested_ ? "cancelled" : "interrupted";
       error = (cancel_requested_ ? "cancelled during the " : "the server stopped during the ") +
@@ -139,6 +138,23 @@ void BatchRunner::execute(const Job& job) {
   running_id_ = 0;
   metrics::service().sweeps.inc({job.kind, status});  // before the commit a client may read
   store_.update_sweep(job.id, status, fraction, result, error);
+}
+
+std::string cases_flown(std::size_t done, std::size_t total) {
+  return std::to_string(done) + " of " + std::to_string(total) + " cases flown";
+}
+
+double flown_fraction(std::size_t done, std::size_t total) {
+  return total ? static_cast<double>(done) / static_cast<double>(total) : 0.0;
+}
+
+std::vector<std::string> leading_rows(storage::Store& store, std::int64_t id) {
+  std::vector<std::string> rows;
+  for (auto& [index, data] : store.sweep_rows(id)) {
+    if (index != static_cast<std::int64_t>(rows.size())) break;
+    rows.push_back(std::move(data));
+  }
+  return rows;
 }
 
 }  // namespace lass::server

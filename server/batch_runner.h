@@ -90,4 +90,12 @@ class BatchRunner {
   std::thread worker_;
 };
 
+// How a batch stopped short says it, in its stored state and, after a crash, in its document
+// rebuilt from the rows: "N of M cases flown", and N / M (0 for none asked).
+std::string cases_flown(std::size_t done, std::size_t total);
+double flown_fraction(std::size_t done, std::size_t total);
+// The rows a batch's Sink stored as they were flown (JSON text), the leading ones in index order
+// up to the first gap: rows past it were flown out of order and are left out.
+std::vector<std::string> leading_rows(storage::Store& store, std::int64_t id);
+
 }  // namespace lass::server

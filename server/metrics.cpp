@@ -29,14 +29,16 @@ const char* type_name(Type t) {
   return "untyped";
 }
 
-// HELP text: `\` and newline escaped (quotes stay).
-std::string escape_help(std::string_view v) {
+// `\` and newline escaped, and `"` too in a label value (HELP text keeps its quotes).
+std::string escape(std::string_view v, bool quotes) {
   std::string out;
   for (const char c : v) {
     if (c == '\\')
       out += "\\\\";
     else if (c == '\n')
       out += "\\n";
+    else if (c == '"' && quotes)
+      out += "\\\"";
     else
       out += c;
   }
@@ -72,18 +74,7 @@ std::string format_value(double v) {
 }
 
 std::string escape_label(std::string_view v) {
-  std::string out;
-  for (const char c : v) {
-    if (c == '\\')
-      out += "\\\\";
-    else if (c == '"')
-      out += "\\\"";
-    else if (c == '\n')
-      out += "\\n";
-    else
-      out += c;
-  }
-  return out;
+  return escape(v, true);
 }
 
 const std::vector<double>& seconds_buckets() {
@@ -139,7 +130,7 @@ void Family::observe(const std::vector<std::string>& values, double x) {
 }
 
 void Family::render(std::string& out) const {
-  out += "# HELP " + name_ + " " + escape_help(help_) + "\n";
+  out += "# HELP " + name_ + " " + escape(help_, false) + "\n";
   out += "# TYPE " + name_ + " " + type_name(type_) + "\n";
   std::lock_guard lock(mutex_);
   for (const auto& [values, s] : series_) {
@@ -160,20 +151,24 @@ void Family::render(std::string& out) const {
   }
 }
 
+Family& Registry::add(std::string name, std::string help, Type type,
+                      std::vector<std::string> labels, std::vector<double> buckets) {
+  return *families_.emplace_back(std::make_unique<Family>(std::move(name), std::move(help), type,
+                                                          std::move(labels), std::move(buckets)));
+}
+
 Family& Registry::counter(std::string name, std::string help, std::vector<std::string> labels) {
-  return *families_.emplace_back(std::make_unique<Family>(std::move(name), std::move(help),
-                                                          Type::kCounter, std::move(labels)));
+  return add(std::move(name), std::move(help), Type::kCounter, std::move(labels), {});
 }
 
 Family& Registry::gauge(std::string name, std::string help, std::vector<std::string> labels) {
-  return *families_.emplace_back(
-      std::make_unique<Family>(std::move(name), std::move(help), Type::kGauge, std::move(labels)));
+  return add(std::move(name), std::move(help), Type::kGauge, std::move(labels), {});
 }
 
 Family& Registry::histogram(std::string name, std::string help, std::vector<std::string> labels,
                             std::vector<double> buckets) {
-  return *families_.emplace_back(std::make_unique<Family>(
-      std::move(name), std::move(help), Type::kHistogram, std::move(labels), std::move(buckets)));
+  return add(std::move(name), std::move(help), Type::kHistogram, std::move(labels),
+             std::move(buckets));
 }
 
 std::string Registry::render() const {

@@ -62,6 +62,8 @@ class Registry {
   std::string render() const;
 
  private:
+  Family& add(std::string name, std::string help, Type type, std::vector<std::string> labels,
+              std::vector<double> buckets);
   std::vector<std::unique_ptr<Family>> families_;  // registered before any use: not guarded
 };
 

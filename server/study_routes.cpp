@@ -251,12 +251,9 @@ json Routes::partial_study_document(const storage::SweepRecord& rec) {
   if (!study) return nullptr;
   const std::size_t per_case = std::max<std::size_t>(1, study->abort_times_s.size());
   api::MonteCarloResult partial;
-  std::int64_t expected = 0;
-  for (const auto& [idx, data] : store_.sweep_rows(rec.id)) {
-    if (idx != expected++) break;  // rows past a gap were flown out of order: left out
+  for (const std::string& data : leading_rows(store_, rec.id))
     partial.rows.push_back(
         api::montecarlo_row_from_json(*study, json::parse(data, nullptr, false)));
-  }
   partial.rows.resize(partial.rows.size() / per_case * per_case);  // whole cases only
   partial.cases_done = partial.rows.size() / per_case;
   partial.complete = partial.cases_done == study->base.dispersions.cases;
@@ -272,10 +269,8 @@ Response Routes::get_study(const Call& c) {
       const std::size_t flown = doc["document"]["summary"]["cases"];
       const std::size_t total = doc["document"]["study"]["cases"];
       // As a stopped study's own state says it (BatchRunner::execute).
-      doc["error"] = rec.error + ": " + std::to_string(flown) + " of " + std::to_string(total) +
-                     " cases flown";
-      doc["progress"]["fraction"] =
-          total ? static_cast<double>(flown) / static_cast<double>(total) : 0.0;
+      doc["error"] = rec.error + ": " + cases_flown(flown, total);
+      doc["progress"]["fraction"] = flown_fraction(flown, total);
     }
   }
   return json_response(http::status::ok, doc);

@@ -97,22 +97,16 @@ Response Routes::sweep_response(std::int64_t id, http::status status) {
       partial.cases_total = api::sweep_times(from_s, to_s, step_s).size();
     } catch (const std::exception&) {  // an unreadable request: the rows alone
     }
-    std::int64_t expected = 0;
-    for (const auto& [idx, data] : store_.sweep_rows(id)) {
-      if (idx != expected++) break;  // rows past a gap were flown out of order: left out
+    for (const std::string& data : leading_rows(store_, id))
       partial.rows.push_back(api::sweep_row_from_json(json::parse(data, nullptr, false)));
-    }
     partial.complete = partial.rows.size() == partial.cases_total;
     api::summarize(partial);
     const json result = api::sweep_to_json(partial);
     doc["rows"] = result["rows"];
     doc["summary"] = result["summary"];
     // As a stopped sweep's own document says it (BatchRunner::execute).
-    doc["error"] = rec->error + ": " + std::to_string(partial.rows.size()) + " of " +
-                   std::to_string(partial.cases_total) + " cases flown";
-    doc["progress"]["fraction"] = partial.cases_total ? static_cast<double>(partial.rows.size()) /
-                                                            static_cast<double>(partial.cases_total)
-                                                      : 0.0;
+    doc["error"] = rec->error + ": " + cases_flown(partial.rows.size(), partial.cases_total);
+    doc["progress"]["fraction"] = flown_fraction(partial.rows.size(), partial.cases_total);
   } else {
     doc["rows"] = nullptr;
     doc["summary"] = nullptr;
