@@ -233,8 +233,13 @@ std::pair<double, double> clopper_pearson(std::size_t successes, std::size_t n, 
   if (n == 0) return {0.0, 1.0};
   const double alpha = 1.0 - confidence;
   const auto x = static_cast<double>(successes), m = static_cast<double>(n);
-  const double lo = successes == 0 ? 0.0 : boost::math::ibeta_inv(x, m - x + 1, alpha / 2);
-  const double hi = successes == n ? 1.0 : boost::math::ibeta_inv(x + 1, m - x, 1 - alpha / 2);
+  // In double throughout: Boost.Math's default promotes to long double, whose initialisers
+  // fail under valgrind (it computes long double as double), so no profile of lass could run.
+  using InDouble = boost::math::policies::policy<boost::math::policies::promote_double<false>>;
+  const double lo =
+      successes == 0 ? 0.0 : boost::math::ibeta_inv(x, m - x + 1, alpha / 2, InDouble{});
+  const double hi =
+      successes == n ? 1.0 : boost::math::ibeta_inv(x + 1, m - x, 1 - alpha / 2, InDouble{});
   return {lo, hi};
 }
 

@@ -49,8 +49,21 @@ void add_run_command(CLI::App& app, int& exit_code) {
 void add_scenario_command(CLI::App& app, int& exit_code) {
   auto* cmd = app.add_subcommand("scenario", "Print a built-in scenario with every default");
   auto name = std::make_shared<std::string>();
-  cmd->add_option("name", *name, "nominal")->required();
-  cmd->callback([name, &exit_code] {
+  auto list = std::make_shared<bool>(false);
+  auto* name_option =
+      cmd->add_option("name", *name, "A built-in scenario's name (--list names them)");
+  cmd->add_flag("--list", *list, "Print the built-in scenarios' names, one a line")
+      ->excludes(name_option);
+  cmd->callback([name, list, &exit_code] {
+    if (*list) {
+      for (const auto& n : api::builtin_scenario_names()) std::cout << n << "\n";
+      return;
+    }
+    if (name->empty()) {
+      std::cerr << "lass scenario: a scenario's name is required (lass scenario --list)\n";
+      exit_code = kExitBadInput;
+      return;
+    }
     try {
       std::cout << api::builtin_scenario(*name).dump(2) << "\n";
     } catch (const api::ValidationError& e) {

@@ -4,11 +4,15 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
 
 #include "tests/cli/run_command.h"
 
@@ -61,6 +65,21 @@ TEST(ScenarioCli, NominalIsCompleteWithTheContractFields) {
   // The printed scenario runs as it is, and an empty one means the same scenario.
   EXPECT_EQ(result_of(r.out)["scenario_hash"], result_of("{}")["scenario_hash"]);
   EXPECT_EQ(run_lass("scenario no-such").status, 2);
+}
+
+TEST(ScenarioCli, ListNamesEveryBuiltInAndEachPrints) {
+  const auto r = run_lass("scenario --list");
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::istringstream lines(r.out);
+  std::vector<std::string> names;
+  for (std::string n; std::getline(lines, n);) names.push_back(n);
+  ASSERT_GE(names.size(), 16u);
+  EXPECT_EQ(names.front(), "nominal");
+  for (const auto& n : {"nominal-dispersed", "abort-auto", "nesc-08"})
+    EXPECT_NE(std::find(names.begin(), names.end(), n), names.end()) << n;
+  for (const auto& n : names) EXPECT_EQ(run_lass("scenario " + n).status, 0) << n;
+  EXPECT_EQ(run_lass("scenario").status, 2);  // neither a name nor --list
+  EXPECT_NE(run_lass("scenario --list nominal").status, 0);
 }
 
 class NominalLaunch : public ::testing::TestWithParam<std::string> {};
