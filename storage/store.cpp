@@ -547,14 +547,17 @@ void Store::finish_run(std::int64_t id, const std::string& status, const std::st
 }
 
 std::int64_t Store::create_sweep(const std::string& label, const std::string& request_json,
-                                 const std::string& code_version, const std::string& kind) {
+                                 const std::string& code_version, const std::string& kind,
+                                 const std::string& status, const std::string& result_json) {
   const std::int64_t id = take_id(next_sweep_id_);
   const std::string created = now_iso8601();
   apply_and_wait([=](Connection& db) {
     db.prepare(
-          "INSERT INTO sweeps(id, status, created_at, label, request_json, code_version, kind) "
-          "VALUES (?, 'queued', ?, ?, ?, ?, ?)",
-          {id, created, label, request_json, code_version, kind})
+          "INSERT INTO sweeps(id, status, created_at, started_at, label, request_json, "
+          "code_version, kind, result_json) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?)",
+          {id, status, created, status == "queued" ? Value{nullptr} : Value{created}, label,
+           request_json, code_version, kind,
+           result_json.empty() ? Value{nullptr} : Value{result_json}})
         .run();
   });
   return id;
@@ -564,7 +567,7 @@ void Store::update_sweep(std::int64_t id, const std::string& status, double frac
                          const std::string& result_json, const std::string& error) {
   const std::string t = now_iso8601();
   enqueue({[=](Connection& db) {
-             const bool running = status == "running";
+             const bool running = status == "running" || status == "importing";
              db.prepare(
                    "UPDATE sweeps SET status=?, progress_fraction=?, "
                    "started_at=CASE WHEN ? AND started_at IS NULL THEN ? ELSE started_at END, "
@@ -579,7 +582,7 @@ void Store::update_sweep(std::int64_t id, const std::string& status, double frac
            },
            {},
            0,
-           /*retry=*/status != "running"});
+           /*retry=*/status != "running" && status != "importing"});
 }
 
 void Store::add_sweep_rows(std::int64_t id,
@@ -600,6 +603,47 @@ std::vector<std::pair<std::int64_t, std::string>> Store::sweep_rows(std::int64_t
   std::vector<std::pair<std::int64_t, std::string>> out;
   while (st.step()) out.emplace_back(st.int_at(0), st.text_at(1));
   return out;
+}
+
+std::vector<std::pair<std::int64_t, std::string>> Store::sweep_rows(std::int64_t id,
+                                                                    std::int64_t first,
+                                                                    std::int64_t limit) {
+  ReaderLease db(*this);
+  auto& st = db->prepare(
+      "SELECT idx, data FROM sweep_rows WHERE sweep_id=? AND idx>=? ORDER BY idx LIMIT ?",
+      {id, first, limit});
+  std::vector<std::pair<std::int64_t, std::string>> out;
+  while (st.step()) out.emplace_back(st.int_at(0), st.text_at(1));
+  return out;
+}
+
+std::int64_t Store::sweep_rows_end(std::int64_t id) {
+  ReaderLease db(*this);
+  auto& st = db->prepare("SELECT IFNULL(MAX(idx)+1, 0) FROM sweep_rows WHERE sweep_id=?", {id});
+  std::int64_t end = 0;
+  while (st.step()) end = st.int_at(0);
+  return end;
+}
+
+std::vector<std::string> Store::document_array(std::int64_t id, const std::string& path,
+                                               std::int64_t first, std::int64_t limit) {
+  ReaderLease db(*this);
+  auto& st = db->prepare(
+      "SELECT e.value FROM sweeps, json_each(sweeps.result_json, ?) AS e WHERE sweeps.id=? "
+      "LIMIT ? OFFSET ?",
+      {path, id, limit, first});
+  std::vector<std::string> out;
+  while (st.step()) out.push_back(st.text_at(0));
+  return out;
+}
+
+std::int64_t Store::document_array_length(std::int64_t id, const std::string& path) {
+  ReaderLease db(*this);
+  auto& st = db->prepare(
+      "SELECT IFNULL(json_array_length(result_json, ?), 0) FROM sweeps WHERE id=?", {path, id});
+  std::int64_t n = 0;
+  while (st.step()) n = st.int_at(0);
+  return n;
 }
 
 namespace {

@@ -47,7 +47,9 @@ struct RunRecord {
 // An abort sweep (kind "sweep") or a Monte Carlo study (kind "study"): one table, one life cycle.
 struct SweepRecord {
   std::int64_t id = 0;
-  std::string status;  // queued | running | completed | failed | cancelled | interrupted
+  // queued | running | importing | completed | failed | cancelled | interrupted. `importing`: a
+  // study sent in parts (POST /api/studies/imports); a restart leaves it importing.
+  std::string status;
   std::string created_at, started_at, finished_at, label, request_json, code_version;
   double progress_fraction = 0;
   std::string result_json, error;  // the `lass sweep` / `lass montecarlo` document; empty: none
@@ -128,15 +130,19 @@ class Store {
                   const std::string& error, std::function<void()> committed = {});
   // Deletes a run with its samples and events; waits for the commit.
   void delete_run(std::int64_t id);
-  // Sweeps and studies: a queued row (waits for the commit), then status / progress / result
-  // updates.
+  // Sweeps and studies: a row in `status` (queued, or importing with its document so far,
+  // started now; waits for the commit), then status / progress / result updates. `running` and
+  // `importing` are the active states: an update to them sets no finished_at.
   std::int64_t create_sweep(const std::string& label, const std::string& request_json,
-                            const std::string& code_version, const std::string& kind = "sweep");
+                            const std::string& code_version, const std::string& kind = "sweep",
+                            const std::string& status = "queued",
+                            const std::string& result_json = "");
   void update_sweep(std::int64_t id, const std::string& status, double fraction,
                     const std::string& result_json = "", const std::string& error = "");
   // Rows of a running sweep as they are flown: each row's JSON object at its index in the range
   // (one statement per row, all in the writer's next batch). A terminal update_sweep with a
-  // result document deletes them; a sweep left running by a crash keeps them (sweep_rows).
+  // result document deletes them (one with none keeps them: a study imported in parts); a sweep
+  // left running by a crash keeps them (sweep_rows).
   void add_sweep_rows(std::int64_t id, std::vector<std::pair<std::int64_t, std::string>> rows);
   // Waits until every write queued so far is committed (or has failed).
   void flush();
@@ -154,6 +160,17 @@ class Store {
   std::vector<SweepRecord> sweeps(const SweepQuery& q);
   // The stored rows of a sweep (add_sweep_rows) by index: the JSON objects.
   std::vector<std::pair<std::int64_t, std::string>> sweep_rows(std::int64_t id);
+  // At most `limit` of them from index `first` on, in order.
+  std::vector<std::pair<std::int64_t, std::string>> sweep_rows(std::int64_t id, std::int64_t first,
+                                                               std::int64_t limit);
+  // One past the greatest index stored (0: none); for rows stored in order, their count.
+  std::int64_t sweep_rows_end(std::int64_t id);
+  // The elements of the array at `path` ("$.rows") of a sweep's document, at most `limit` from
+  // `first` on, as JSON text, and that array's length (0 when absent): read by SQLite's JSON
+  // functions, so that the server never builds the whole document to serve a page of it.
+  std::vector<std::string> document_array(std::int64_t id, const std::string& path,
+                                          std::int64_t first, std::int64_t limit);
+  std::int64_t document_array_length(std::int64_t id, const std::string& path);
   // Samples with from_s <= t_s <= to_s and seq > after_seq, ascending by seq; limit < 0: all.
   std::vector<StoredSample> samples(std::int64_t id, double from_s, double to_s,
                                     std::int64_t after_seq, int limit);
