@@ -97,11 +97,17 @@ class Routes {
   Response sweep_response(std::int64_t id, http::status status);
   // study_routes.cpp
   Response post_study(const Call& c);
-  Response import_study(const Call& c);
   Response list_studies(const Call& c);
   Response get_study(const Call& c);
   Response cancel_study(const Call& c);
   Response get_study_case(const Call& c);
+  Response get_study_rows(const Call& c);
+  // study_import_routes.cpp
+  void add_study_import_routes();
+  Response import_study(const Call& c);
+  Response begin_import(const Call& c);
+  Response import_rows(const Call& c);
+  Response complete_import(const Call& c);
   storage::SweepRecord existing_study(const std::string& id_segment);
   nlohmann::json partial_study_document(const storage::SweepRecord& rec);
 
@@ -117,6 +123,8 @@ class Routes {
   bool loopback_;  // bound to a loopback address (request_guard.h)
   Router router_;
   std::mutex idempotency_mutex_;
+  std::mutex
+      import_mutex_;  // one part of an import in parts at a time (its end read, then written)
   std::mutex doc_cache_mutex_;
   std::map<std::int64_t, CachedDocument> doc_cache_;  // run id -> its last document
   BatchRunner batches_;                               // sweeps and studies
@@ -129,6 +137,11 @@ std::optional<api::LoadedScenario> request_scenario(api::JsonReader& body,
 // False, with an error at /scenario/vehicle_file, when a request's scenario names a vehicle file
 // (the service reads no files named by a client).
 bool no_vehicle_file(const nlohmann::json& scenario, std::vector<api::FieldError>& errors);
+// A study's resource (GET /api/studies/{id}; `full`: with its request and document).
+nlohmann::json study_document(const storage::SweepRecord& r, bool full);
+// Whether a study was imported in parts (POST /api/studies/imports): its rows are in the row
+// storage, its document has none.
+bool imported_in_parts(const storage::SweepRecord& rec);
 // FieldErrors as the [{path, message}] of a problem document.
 nlohmann::json problem_errors(const std::vector<api::FieldError>& errors);
 

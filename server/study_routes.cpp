@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <limits>
 
 #include "api/errors.h"
 #include "api/limits.h"
@@ -20,6 +21,8 @@ using nlohmann::json;
 namespace {
 
 constexpr int kDefaultStudyLimit = 50, kMaxStudyLimit = 500;
+// Rows of a page of GET /api/studies/{id}/rows (a row of nominal-dispersed is ~3 KB: 6 MB).
+constexpr int kDefaultRowsLimit = 500, kMaxRowsLimit = 2000;
 
 json nullable(const std::string& s) {
   return s.empty() ? json(nullptr) : json(s);
@@ -101,16 +104,15 @@ void Routes::add_study_routes() {
   };
   router_.add(http::verb::get, "/api/studies", to(&Routes::list_studies));
   router_.add(http::verb::post, "/api/studies", to(&Routes::post_study));
-  router_.add(http::verb::post, "/api/studies/import", to(&Routes::import_study));
+  add_study_import_routes();  // study_import_routes.cpp
   router_.add(http::verb::get, "/api/studies/{id}", to(&Routes::get_study));
+  router_.add(http::verb::get, "/api/studies/{id}/rows", to(&Routes::get_study_rows));
   router_.add(http::verb::post, "/api/studies/{id}/cancel", to(&Routes::cancel_study));
   router_.add(http::verb::get, "/api/studies/{id}/cases/{k}/scenario", to(&Routes::get_study_case));
 }
 
-namespace {
-
 // A study's resource: its state, and with `full` its request and its `lass montecarlo`
-// document (null until it has one).
+// document (null until it has one; a study imported in parts: its header, no rows).
 json study_document(const storage::SweepRecord& r, bool full) {
   const std::string self = "/api/studies/" + std::to_string(r.id);
   const json request = json::parse(r.request_json, nullptr, false);
@@ -124,7 +126,7 @@ json study_document(const storage::SweepRecord& r, bool full) {
            {"imported", request.is_object() && request.value("imported", false)},
            {"progress", {{"fraction", r.progress_fraction}}},
            {"error", nullable(r.error)},
-           {"links", {{"self", self}, {"cancel", self + "/cancel"}}}};
+           {"links", {{"self", self}, {"cancel", self + "/cancel"}, {"rows", self + "/rows"}}}};
   if (!full) return doc;
   doc["request"] = request;
   if (!r.result_json.empty())
@@ -133,8 +135,6 @@ json study_document(const storage::SweepRecord& r, bool full) {
     doc["document"] = nullptr;
   return doc;
 }
-
-}  // namespace
 
 storage::SweepRecord Routes::existing_study(const std::string& id_segment) {
   const auto id = parse_id(id_segment);
@@ -187,42 +187,6 @@ Response Routes::post_study(const Call& c) {
   return r;
 }
 
-// POST /api/studies/import: a `lass montecarlo` document made elsewhere, stored as a completed
-// study (its shape checked, its numbers taken as they are).
-Response Routes::import_study(const Call& c) {
-  const json doc = api::parse_request_body(c.req.body());
-  std::vector<api::FieldError> errors;
-  auto need = [&](const char* key, json::value_t type, const char* what) {
-    if (!doc.contains(key) || doc[key].type() != type)
-      errors.push_back({std::string("/") + key,
-                        (doc.contains(key) ? api::short_value(doc[key]) : std::string("absent")) +
-                            ": must be " + what + " (the `lass montecarlo` document)"});
-  };
-  need("study", json::value_t::object, "an object");
-  need("rows", json::value_t::array, "an array");
-  need("summary", json::value_t::object, "an object");
-  if (errors.empty()) {
-    for (std::size_t i = 0; i < doc["rows"].size(); ++i)
-      if (!doc["rows"][i].is_object() || !doc["rows"][i].contains("case")) {
-        errors.push_back({"/rows/" + std::to_string(i), "must be a row object with its `case`"});
-        break;
-      }
-    if (!doc["summary"].contains("p_success"))
-      errors.push_back({"/summary/p_success", "absent: the summary of a `lass montecarlo` run"});
-  }
-  if (!errors.empty())
-    throw HttpError{http::status::unprocessable_entity, "Invalid study document",
-                    std::to_string(errors.size()) + " invalid field(s)", problem_errors(errors)};
-  const json request{{"imported", true}, {"study", doc["study"]}};
-  const std::string label = doc["study"].value("scenario_name", std::string());
-  const std::int64_t id = store_.create_sweep(label, request.dump(), api::code_version(), "study");
-  store_.update_sweep(id, "completed", 1.0, doc.dump());
-  store_.flush();
-  Response r = json_response(http::status::created, study_document(*store_.sweep(id), false));
-  r.set(http::field::location, "/api/studies/" + std::to_string(id));
-  return r;
-}
-
 Response Routes::list_studies(const Call& c) {
   const Target& t = c.target;
   only_query(t, {"limit", "cursor"});
@@ -263,6 +227,7 @@ json Routes::partial_study_document(const storage::SweepRecord& rec) {
 Response Routes::get_study(const Call& c) {
   const storage::SweepRecord rec = existing_study(c.params[0]);
   json doc = study_document(rec, true);
+  if (imported_in_parts(rec)) doc["progress"]["rows_stored"] = store_.sweep_rows_end(rec.id);
   if (rec.status == "interrupted" && rec.result_json.empty() && rec.started_at.size()) {
     doc["document"] = partial_study_document(rec);
     if (doc["document"].is_object()) {
@@ -276,9 +241,62 @@ Response Routes::get_study(const Call& c) {
   return json_response(http::status::ok, doc);
 }
 
+// GET /api/studies/{id}/rows?offset&limit: a page of any study's rows, from where they are kept
+// (the row storage for an import in parts, the stored document otherwise, the rows rebuilt for an
+// interrupted study); a queued, running or failed study has none yet. Each row's JSON text is
+// copied as stored: no row, and no document, is parsed.
+Response Routes::get_study_rows(const Call& c) {
+  const storage::SweepRecord rec = existing_study(c.params[0]);
+  only_query(c.target, {"offset", "limit"});
+  const int offset = query_int(c.target, "offset", 0, 0, std::numeric_limits<int>::max());
+  const int limit = query_int(c.target, "limit", kDefaultRowsLimit, 1, kMaxRowsLimit);
+  std::vector<std::string> rows;
+  std::int64_t total = 0;
+  if (imported_in_parts(rec)) {
+    total = store_.sweep_rows_end(rec.id);
+    for (auto& [index, data] : store_.sweep_rows(rec.id, offset, limit))
+      rows.push_back(std::move(data));
+  } else if (!rec.result_json.empty()) {
+    total = store_.document_array_length(rec.id, "$.rows");
+    rows = store_.document_array(rec.id, "$.rows", offset, limit);
+  } else if (rec.status == "interrupted" && rec.started_at.size()) {
+    const json partial = partial_study_document(rec);  // bounded: a study flown here
+    if (partial.is_object()) {
+      const json& all = partial["rows"];
+      total = static_cast<std::int64_t>(all.size());
+      for (std::int64_t i = offset; i < std::min<std::int64_t>(total, offset + limit); ++i)
+        rows.push_back(all[static_cast<std::size_t>(i)].dump());
+    }
+  }
+  const std::int64_t end = offset + static_cast<std::int64_t>(rows.size());
+  const std::string self = "/api/studies/" + c.params[0] + "/rows";
+  std::string body = "{\"rows\":[";
+  for (std::size_t i = 0; i < rows.size(); ++i) (body += i ? "," : "") += rows[i];
+  body += "],\"offset\":" + std::to_string(offset) + ",\"limit\":" + std::to_string(limit) +
+          ",\"rows_total\":" + std::to_string(total) + ",\"next\":" +
+          (end < total ? "\"" + self + "?offset=" + std::to_string(end) +
+                             "&limit=" + std::to_string(limit) + "\""
+                       : std::string("null")) +
+          "}";
+  Response r{http::status::ok, 11};
+  r.set(http::field::content_type, "application/json");
+  r.body() = std::move(body);
+  return r;
+}
+
 // POST /api/studies/{id}/cancel, as for sweeps.
+// An import in parts is cancelled at once, keeping the rows it has.
 Response Routes::cancel_study(const Call& c) {
-  const auto rec = existing_study(c.params[0]);
+  std::unique_lock import_lock(import_mutex_);
+  const auto rec = existing_study(c.params[0]);  // under the lock: no part lands between
+  if (rec.status == "importing") {
+    const std::int64_t stored = store_.sweep_rows_end(rec.id);
+    store_.update_sweep(rec.id, "cancelled", rec.progress_fraction, "",
+                        "cancelled during the import: " + std::to_string(stored) + " rows stored");
+    store_.flush();
+    return json_response(http::status::accepted, study_document(*store_.sweep(rec.id), false));
+  }
+  import_lock.unlock();
   const bool cancelled = batches_.cancel(rec.id) == BatchRunner::Cancel::kCancelled;
   store_.flush();
   if (!cancelled)

@@ -13,6 +13,9 @@ from .errors import LassError
 
 ENDED = ("completed", "failed", "cancelled", "interrupted")
 
+# Bytes of one part of an import in parts (its JSON as sent): under the server's 1 MiB body.
+PART_BYTES = 900_000
+
 
 def scenario_value(scenario):
     """What a request's `scenario` member holds: a dict as it is; a `pathlib.Path`, or a string
@@ -248,8 +251,56 @@ class Client:
     def wait_study(self, study_id, poll_s=0.2, max_wait_s=None):
         """The ended study's rows, one per flight (a launch, or one abort of it), each drawn
         input a column named by its pointer; `attrs["summary"]` (`p_success` and its bounds),
-        `attrs["by_abort_time"]`, `attrs["study"]`, `attrs["id"]`, `attrs["status"]`."""
-        return tables.study_frame(self._wait(f"/api/studies/{int(study_id)}", poll_s, max_wait_s))
+        `attrs["by_abort_time"]`, `attrs["study"]`, `attrs["id"]`, `attrs["status"]`. The rows of
+        a study imported in parts (its document has none) are read in pages."""
+        doc = self._wait(f"/api/studies/{int(study_id)}", poll_s, max_wait_s)
+        document = doc.get("document")
+        rows = None
+        if isinstance(document, dict) and "rows" not in document:
+            rows = list(self.study_rows(study_id))
+        return tables.study_frame(doc, rows)
+
+    def study_rows(self, study_id, page_size=2000):
+        """Every row of a study, in order, read a page at a time (GET /api/studies/{id}/rows;
+        any study): an iterator, so that a study of any size is never held whole."""
+        params = {"offset": 0, "limit": page_size}
+        while True:
+            page = self._get(f"/api/studies/{int(study_id)}/rows", dict(params))
+            yield from page["rows"]
+            if page["next"] is None:
+                return
+            params["offset"] = page["offset"] + len(page["rows"])
+
+    def import_study(self, doc_or_path, part_bytes=PART_BYTES, study_id=None):
+        """Stores a `lass montecarlo` document made elsewhere (a dict, or the path of its JSON
+        file) as a completed study of any size: its header (POST /api/studies/imports), its rows
+        in parts of at most `part_bytes` of JSON each (a row larger than that goes alone) (POST /api/studies/{id}/rows), then
+        POST /api/studies/{id}/complete. `study_id`: resume that import (left `importing`, e.g.
+        by a restart of the server) from the rows it has. Returns the completed study's
+        summary."""
+        doc = doc_or_path
+        if not isinstance(doc, dict):
+            with open(os.fspath(doc_or_path)) as f:
+                doc = json.load(f)
+        rows = doc["rows"]
+        if study_id is None:
+            header = {k: v for k, v in doc.items() if k != "rows"}
+            header["rows_total"] = len(rows)
+            study_id = self._post("/api/studies/imports", header)["id"]
+        first = self.get_study(study_id)["progress"].get("rows_stored", 0)
+        while first < len(rows):
+            # The part's size as sent: its members, then each row and its separator.
+            size, end = len(json.dumps({"first_row": first, "rows": []})), first
+            while end < len(rows):
+                n = len(json.dumps(rows[end])) + 2
+                if end > first and size + n > part_bytes:
+                    break
+                size += n
+                end += 1
+            self._post(f"/api/studies/{int(study_id)}/rows",
+                       {"first_row": first, "rows": rows[first:end]})
+            first = end
+        return self._post(f"/api/studies/{int(study_id)}/complete")
 
     def cancel_study(self, study_id):
         return self._post(f"/api/studies/{int(study_id)}/cancel")

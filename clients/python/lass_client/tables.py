@@ -59,21 +59,21 @@ def sweep_frame(sweep):
     return df
 
 
-def study_frame(study):
-    """A study's `lass montecarlo` rows; each drawn input a column named by its JSON pointer
-    (`/scenario/launch/azimuth_deg`), the rest flattened with dots. `attrs["summary"]` (with
-    `p_success`), `attrs["by_abort_time"]`, `attrs["study"]` (the document's study block),
-    `attrs["id"]`, `attrs["status"]`."""
+def study_frame(study, rows=None):
+    """A study's `lass montecarlo` rows (`rows`, else its document's); each drawn input a column
+    named by its JSON pointer (`/scenario/launch/azimuth_deg`), the rest flattened with dots.
+    `attrs["summary"]` (with `p_success`), `attrs["by_abort_time"]`, `attrs["study"]` (the
+    document's study block), `attrs["id"]`, `attrs["status"]`."""
     document = study.get("document") or {}
-    rows = []
-    for row in document.get("rows", []):
+    flat = []
+    for row in document.get("rows", []) if rows is None else rows:
         row = dict(row)
         inputs = row.pop("inputs", None) or {}
-        rows.append({**flatten(row), **inputs})
-    columns = ["case"] if rows else []
-    for r in rows:
+        flat.append({**flatten(row), **inputs})
+    columns = ["case"] if flat else []
+    for r in flat:
         columns += [k for k in r if k not in columns]
-    df = pd.DataFrame.from_records(rows, columns=columns)
+    df = pd.DataFrame.from_records(flat, columns=columns)
     df.attrs["summary"] = document.get("summary")
     df.attrs["by_abort_time"] = document.get("by_abort_time")
     df.attrs["study"] = document.get("study")
