@@ -54,6 +54,7 @@ export const api = {
   studies: () => request("GET", "/api/studies?limit=20"),
   study: (id) => request("GET", `/api/studies/${id}`),
   cancelStudy: (id) => request("POST", `/api/studies/${id}/cancel`),
+  studyRows: (id, offset, limit) => request("GET", `/api/studies/${id}/rows?offset=${offset}&limit=${limit}`),
   // Case k as a scenario; with an abort time, that abort row's (the abort enabled at it).
   studyCase: (id, k, abortTime) =>
     request("GET", `/api/studies/${id}/cases/${k}/scenario${abortTime != null ? `?abort_time_s=${abortTime}` : ""}`),

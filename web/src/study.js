@@ -2,6 +2,9 @@
 // a dispersions block (POST /api/studies), watch its progress (GET /api/studies/{id}, polled),
 // then read it: P(success) with its two-sided 90 % Clopper-Pearson band (per abort time, or one
 // for a launch-only study), histograms of the figures over the flights, and the failed cases.
+// The rows come in pages (GET /api/studies/{id}/rows, any study, one imported in parts too), up
+// to MAX_ROWS: a cluster study's failed flights and histograms cover its first MAX_ROWS rows, and
+// the view says so; P(success) and its band are the document's summary and by_abort_time, whole.
 // A case flies with one click: its scenario (GET /api/studies/{id}/cases/{k}/scenario, for an
 // abort row ?abort_time_s=T) becomes a new run (POST /api/runs).
 import { api } from "./api.js";
@@ -9,6 +12,8 @@ import { el, fmt } from "./format.js";
 
 const TERMINAL = new Set(["completed", "failed", "cancelled", "interrupted"]);
 const POLL_MS = 500;
+const PAGE_ROWS = 2000; // the server's largest page
+const MAX_ROWS = 20000; // rows read for the failed flights and the histograms (~60 MB of JSON)
 const SVG = "http://www.w3.org/2000/svg";
 
 // The figures of a row shown as histograms: [key, label, unit, digits].
@@ -30,6 +35,19 @@ const DEFAULT_DISPERSIONS = {
   cases: 50,
   parameters: [{ path: "/scenario/launch/azimuth_deg", distribution: "normal", sigma_fraction: 0.01 }],
 };
+
+// A study's rows, page after page, at most MAX_ROWS; `total`: the rows it has.
+async function studyRows(id) {
+  const rows = [];
+  let total = 0;
+  while (rows.length < MAX_ROWS) {
+    const page = await api.studyRows(id, rows.length, PAGE_ROWS);
+    rows.push(...page.rows);
+    total = page.rows_total;
+    if (page.next == null || !page.rows.length) break;
+  }
+  return { rows: rows.slice(0, MAX_ROWS), total };
+}
 
 function svg(tag, attrs = {}) {
   const e = document.createElementNS(SVG, tag);
@@ -155,15 +173,14 @@ export async function studyView(root, id, navigate) {
     }
   }
 
-  function show(doc) {
+  function show(doc, rows, total) {
     const mc = doc.document;
     const s = mc.summary || {};
-    const rows = mc.rows || [];
     const p = el("section", { class: "panel", "aria-label": "Probability of success" },
       el("h2", {}, "P(success) ", el("small", { text: "with its two-sided 90 % Clopper–Pearson band" })),
       el("p", { class: "p-success", "data-testid": "study-p-success" },
         el("b", { text: fmt(s.p_success, 3) }), ` [${fmt(s.p_success_lower_90, 3)}, ${fmt(s.p_success_upper_90, 3)}]`,
-        el("span", { class: "muted", text: ` · ${s.successes ?? "—"} of ${s.flights ?? rows.length} flights, ${s.cases ?? "—"} cases` })),
+        el("span", { class: "muted", text: ` · ${s.successes ?? "—"} of ${s.flights ?? total} flights, ${s.cases ?? "—"} cases` })),
       mc.by_abort_time?.length ? probabilityChart(mc.by_abort_time) : null);
     const failed = rows.filter((r) => !r.success);
     const anyCase = el("input", { type: "number", min: 0, max: (s.cases ?? 1) - 1, value: 0, id: "fly-case", "aria-label": "Case to fly" });
@@ -185,7 +202,11 @@ export async function studyView(root, id, navigate) {
         })))) : el("p", { class: "muted", text: "none" }));
     const histograms = el("div", { class: "charts study-histograms" },
       FIGURES.map(([key, name, unit, digits]) => histogram(name, unit, digits, rows.map((r) => r[key]), s.percentiles?.[key])).filter(Boolean));
-    body.replaceChildren(el("div", { class: "study-top" }, p, failures), histograms);
+    const capped = rows.length < total
+      ? el("p", { class: "muted", "data-testid": "study-rows-capped",
+        text: `The failed flights and the histograms cover the first ${rows.length.toLocaleString("en")} of ${total.toLocaleString("en")} flights; P(success) and its band cover all of them.` })
+      : null;
+    body.replaceChildren(...[el("div", { class: "study-top" }, p, failures), capped, histograms].filter(Boolean));
   }
 
   async function poll() {
@@ -202,12 +223,19 @@ export async function studyView(root, id, navigate) {
     notices.textContent = "";
     header(doc);
     if (TERMINAL.has(doc.status)) {
-      if (doc.document?.rows?.length) show(doc);
+      const { rows, total } = doc.document ? await studyRows(id) : { rows: [], total: 0 };
+      if (disposed) return;
+      if (total) show(doc, rows, total);
       else body.replaceChildren();
       if (doc.status !== "completed")
         body.prepend(el("p", { class: "form-error", "data-testid": "study-error", text: `Study ${doc.status}: ${doc.error || "no cases"}` }));
     } else {
-      if (!body.childElementCount) body.append(el("p", { class: "muted", text: "Flying the cases…" }));
+      const waiting = doc.status === "importing"
+        ? `Importing the rows: ${doc.progress?.rows_stored ?? 0} of ${doc.document?.rows_total ?? "?"} stored…`
+        : "Flying the cases…";
+      if (!body.childElementCount) body.append(el("p", { class: "muted", "data-testid": "study-waiting" }));
+      const line = body.querySelector("[data-testid=study-waiting]");
+      if (line) line.textContent = waiting;
       clearTimeout(timer);
       timer = setTimeout(() => poll().catch((e) => (notices.textContent = e.message)), POLL_MS);
     }

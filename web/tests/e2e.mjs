@@ -498,11 +498,30 @@ async function main() {
     const flownCase = (await getJson(`/api/runs/${/\/runs\/(\d+)$/.exec(page.url())[1]}`)).scenario;
     check(flownCase.launch.azimuth_deg === row.inputs["/scenario/launch/azimuth_deg"] && (!failedRows.length || flownCase.abort.time_s === row.abort_time_s),
       `a case flies with one click: run of case ${row.case} (azimuth ${flownCase.launch.azimuth_deg} deg, abort ${flownCase.abort.time_s} s)`);
+
+    // 9b. The same document imported in parts (header, two parts of rows, complete): its view
+    // reads the rows through the pages and shows the same failed flights and histograms.
+    const { rows: allRows, ...rest } = served;
+    const begun = await post("/api/studies/imports", { ...rest, rows_total: allRows.length });
+    const half = Math.ceil(allRows.length / 2);
+    const parts = [await post(`/api/studies/${begun.body.id}/rows`, { first_row: 0, rows: allRows.slice(0, half) }),
+      await post(`/api/studies/${begun.body.id}/rows`, { first_row: half, rows: allRows.slice(half) }),
+      await post(`/api/studies/${begun.body.id}/complete`)];
+    check(begun.status === 201 && parts.every((r) => r.status === 200) && parts[2].body.status === "completed",
+      `study ${studyId}'s document imported in parts as study ${begun.body.id} (${allRows.length} rows in 2 parts)`);
+    await page.goto(`${server.url}/studies/${begun.body.id}`);
+    await page.waitForSelector("[data-testid=study-status][data-status=completed]", { timeout: STEP });
+    await page.waitForSelector("[data-testid=study-p-success]", { timeout: STEP });
+    const partsListed = await page.$$eval("[data-testid=study-failures] tbody tr", (rs) => rs.length);
+    const partsHist = await page.$$eval("[data-histogram]", (fs) => fs.length);
+    const partsDots = await page.$$eval("[data-testid=study-p-chart] circle", (cs) => cs.length);
+    check(partsListed === listed && partsHist === hist.length && partsDots === 4 && !(await page.isVisible("[data-testid=study-rows-capped]")),
+      `the part-imported study's view shows its rows from the pages: ${partsListed} failed flights, ${partsHist} histograms, P(success) at 4 abort times`);
   }
 
   // 7. Only endpoints of api/openapi.json; no console errors.
   const allowed = [/^GET \/api\/health$/, /^GET \/api\/parameters$/, /^GET \/api\/scenarios(\/[\w-]+)?$/, /^(GET|POST) \/api\/runs$/, /^(GET|DELETE) \/api\/runs\/\d+$/, /^GET \/api\/runs\/\d+\/(samples|events|telemetry)$/, /^POST \/api\/runs\/\d+\/(cancel|abort)$/, /^POST \/api\/sweeps$/, /^GET \/api\/sweeps\/\d+$/, /^POST \/api\/sweeps\/\d+\/cancel$/,
-    /^(GET|POST) \/api\/studies$/, /^GET \/api\/studies\/\d+$/, /^POST \/api\/studies\/\d+\/cancel$/, /^GET \/api\/studies\/\d+\/cases\/\d+\/scenario$/];
+    /^(GET|POST) \/api\/studies$/, /^GET \/api\/studies\/\d+(\/rows)?$/, /^POST \/api\/studies\/\d+\/cancel$/, /^GET \/api\/studies\/\d+\/cases\/\d+\/scenario$/];
   const stray = apiCalls.filter((c) => !allowed.some((re) => re.test(c)));
   check(stray.length === 0, `only documented endpoints called (${new Set(apiCalls).size} distinct; stray: ${stray.join(", ") || "none"})`);
   check(consoleErrors.length === 0, `no console errors (${consoleErrors.join(" | ") || "none"})`);
