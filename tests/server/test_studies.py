@@ -190,6 +190,10 @@ def test_kill_9_during_a_study_keeps_its_cases_flown(start_server, tmp_path):
     flown = mc["summary"]["cases"]
     assert 0 < flown < LONG_CASES and mc["summary"]["complete"] is False
     assert [r["case"] for r in mc["rows"]] == list(range(flown))
+    # Its pages are the rows of that rebuilt document.
+    page = check(again.get(f"/api/studies/{sid}/rows?limit=2000"), "/api/studies/{id}/rows",
+                 "GET", 200)
+    assert page["rows"] == mc["rows"][:2000] and page["rows_total"] == len(mc["rows"])
     assert doc["error"] == f"the server stopped during the study: {flown} of {LONG_CASES} cases flown"
     assert doc["progress"]["fraction"] == flown / LONG_CASES
     # Each row is the row the CLI flies for that case.
