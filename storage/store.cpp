@@ -169,7 +169,9 @@ void Store::open_writer() {
   }
   sqlite3_wal_hook(db->handle(), checkpoint_hook, reinterpret_cast<void*>(page_size));
   migrate(*db);
-  if (!writer_opened_) {  // a previous process that stopped without finishing (crash, kill -9)
+  // A previous process that stopped without finishing (crash, kill -9). A study `importing` in
+  // parts is left as it is: its client drives it, and resumes from the rows it has.
+  if (!writer_opened_) {
     db->exec("BEGIN IMMEDIATE");
     db->prepare(
           "UPDATE runs SET status='interrupted', finished_at=?, "

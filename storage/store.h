@@ -2,7 +2,8 @@
 // The run archive (SQLite, WAL). One writer thread owns the read-write connection and commits
 // queued writes in batches (one transaction per batch, prepared statements); readers use their
 // own read-only connections from a small pool, so queries never wait for a batch. Opening the
-// archive marks runs left queued or running by a previous process as `interrupted`.
+// archive marks runs, sweeps and studies left queued or running by a previous process as
+// `interrupted` (a study `importing` in parts stays so).
 //
 // Samples are stored compact (storage/sample_codec.h): add_sample packs the fields of a
 // lass::Sample (no JSON), and each batch writes the consecutive samples of a run it holds as
