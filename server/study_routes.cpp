@@ -243,8 +243,8 @@ Response Routes::get_study(const Call& c) {
 
 // GET /api/studies/{id}/rows?offset&limit: a page of any study's rows, from where they are kept
 // (the row storage for an import in parts, the stored document otherwise, the rows rebuilt for an
-// interrupted study); a queued, running or failed study has none yet. Each row's JSON text is
-// copied as stored: no row, and no document, is parsed.
+// interrupted study); a queued, running or failed study has none yet. Stored rows are copied as
+// their JSON text: no stored row or document is parsed into objects (a rebuilt one is).
 Response Routes::get_study_rows(const Call& c) {
   const storage::SweepRecord rec = existing_study(c.params[0]);
   only_query(c.target, {"offset", "limit"});
@@ -269,7 +269,7 @@ Response Routes::get_study_rows(const Call& c) {
     }
   }
   const std::int64_t end = offset + static_cast<std::int64_t>(rows.size());
-  const std::string self = "/api/studies/" + c.params[0] + "/rows";
+  const std::string self = "/api/studies/" + std::to_string(rec.id) + "/rows";
   std::string body = "{\"rows\":[";
   for (std::size_t i = 0; i < rows.size(); ++i) (body += i ? "," : "") += rows[i];
   body += "],\"offset\":" + std::to_string(offset) + ",\"limit\":" + std::to_string(limit) +

@@ -517,6 +517,21 @@ async function main() {
     const partsDots = await page.$$eval("[data-testid=study-p-chart] circle", (cs) => cs.length);
     check(partsListed === listed && partsHist === hist.length && partsDots === 4 && !(await page.isVisible("[data-testid=study-rows-capped]")),
       `the part-imported study's view shows its rows from the pages: ${partsListed} failed flights, ${partsHist} histograms, P(success) at 4 abort times`);
+
+    // 9c. More rows than the view reads (20,000): small rows in parts; the view says what it covers.
+    const many = 20050;
+    const bigStudy = await post("/api/studies/imports", { ...rest, rows_total: many });
+    for (let first = 0; first < many; first += 8000) {
+      const rows = Array.from({ length: Math.min(8000, many - first) }, (_, i) =>
+        ({ case: first + i, success: (first + i) % 7 !== 0, outcome: "failure", max_q_psf: 600 + ((first + i) % 50) }));
+      await post(`/api/studies/${bigStudy.body.id}/rows`, { first_row: first, rows });
+    }
+    const bigDone = await post(`/api/studies/${bigStudy.body.id}/complete`);
+    await page.goto(`${server.url}/studies/${bigStudy.body.id}`);
+    await page.waitForSelector("[data-testid=study-rows-capped]", { timeout: STEP });
+    const capText = await page.textContent("[data-testid=study-rows-capped]");
+    check(bigDone.body?.status === "completed" && capText.includes("first 20,000 of 20,050 flights"),
+      `a study of ${many} rows: the view reads its first 20,000 and says so (${capText.slice(0, 80)})`);
   }
 
   // 7. Only endpoints of api/openapi.json; no console errors.
