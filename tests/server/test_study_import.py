@@ -1,7 +1,8 @@
 """A `lass montecarlo` document larger than a request body imported in parts against the real
 server (POST /api/studies/imports, /rows, /complete), its rows paged back exactly
 (GET /api/studies/{id}/rows, for every kind of study), the order of the parts enforced, an
-incomplete import refused, and an import left `importing` by a restart resumed."""
+incomplete import refused, an import left `importing` by a restart resumed, and the server's
+memory bounded by a part, not by the document."""
 import json
 import os
 import pathlib
@@ -214,3 +215,36 @@ def test_an_import_left_by_a_restart_stays_importing_and_resumes(start_server, b
         assert list(client.study_rows(sid)) == big["rows"]
     with Client(again.url, token="t0k") as client, pytest.raises(LassError):
         client.import_study(big, study_id=sid)  # completed: nothing left to resume
+
+
+def rss_mb(server):
+    with open(f"/proc/{server.proc.pid}/status") as f:
+        for line in f:
+            if line.startswith("VmRSS:"):
+                return int(line.split()[1]) / 1024
+    raise AssertionError("no VmRSS")
+
+
+def test_a_large_import_and_its_pages_keep_the_server_memory_bounded(server, big):
+    # ~40 MB of rows (the real rows again under new case numbers): imported in ~45 parts and read
+    # back in pages, the server's memory grows by far less than the document (held whole as JSON
+    # objects it would take several times its size; measured here: ~10 MB, ~6 MB after the pages).
+    copies = 28
+    rows = [{**r, "case": k * 24 + r["case"]} for k in range(copies) for r in big["rows"]]
+    doc = {**big, "rows": rows}
+    size_mb = len(json.dumps(rows)) / 2**20
+    assert size_mb > 35
+    with Client(server.url) as client:
+        warm = client.import_study({**big, "rows": big["rows"][:400]})  # the allocator's pools
+        assert sum(1 for _ in client.study_rows(warm["id"], page_size=2000)) == 400
+        before = rss_mb(server)
+        sid = client.import_study(doc)["id"]
+        after_import = rss_mb(server)
+        n = 0
+        for got, want in zip(client.study_rows(sid, page_size=2000), rows):
+            assert got == want
+            n += 1
+        assert n == len(rows)
+    after_pages = rss_mb(server)
+    assert after_import - before < 30 and after_pages - before < 40, \
+        (before, after_import, after_pages, size_mb)
