@@ -143,6 +143,15 @@ def check(response, path, method, status):
 ENDED = ("completed", "failed", "cancelled", "interrupted")
 
 
+def rss_mb(server):
+    """The server process's resident memory, MiB."""
+    with open(f"/proc/{server.proc.pid}/status") as f:
+        for line in f:
+            if line.startswith("VmRSS:"):
+                return int(line.split()[1]) / 1024
+    raise AssertionError("no VmRSS")
+
+
 def wait_batch(server, collection, bid, until, timeout=120):
     """Polls GET /api/{collection}/{id} ("sweeps" or "studies"; each response validated) until
     until(doc); bounded."""

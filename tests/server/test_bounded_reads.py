@@ -12,7 +12,8 @@ import requests
 import websockets
 
 from conftest import Server, check
-from test_bounded_runs import MANY_SAMPLES, rss_mb
+from conftest import rss_mb
+from test_bounded_runs import MANY_SAMPLES
 
 
 @pytest.fixture(scope="module")

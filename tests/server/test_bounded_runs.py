@@ -8,15 +8,7 @@ import time
 
 import requests
 
-from conftest import check
-
-
-def rss_mb(server):
-    with open(f"/proc/{server.proc.pid}/status") as f:
-        for line in f:
-            if line.startswith("VmRSS:"):
-                return int(line.split()[1]) / 1024
-    raise AssertionError("no VmRSS")
+from conftest import check, rss_mb
 
 
 # A run with a sample every 10 ms of its ~480 s flight: ~48,000 samples (~8 kB each in the

@@ -12,7 +12,7 @@ import sys
 
 import pytest
 
-from conftest import ENDED, check, wait_batch
+from conftest import ENDED, check, rss_mb, wait_batch
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[2] / "clients" / "python"))
 from lass_client import Client, LassError  # noqa: E402
@@ -215,14 +215,6 @@ def test_an_import_left_by_a_restart_stays_importing_and_resumes(start_server, b
         assert list(client.study_rows(sid)) == big["rows"]
     with Client(again.url, token="t0k") as client, pytest.raises(LassError):
         client.import_study(big, study_id=sid)  # completed: nothing left to resume
-
-
-def rss_mb(server):
-    with open(f"/proc/{server.proc.pid}/status") as f:
-        for line in f:
-            if line.startswith("VmRSS:"):
-                return int(line.split()[1]) / 1024
-    raise AssertionError("no VmRSS")
 
 
 def test_a_large_import_and_its_pages_keep_the_server_memory_bounded(server, big):
