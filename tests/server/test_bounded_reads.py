@@ -11,8 +11,7 @@ import pytest
 import requests
 import websockets
 
-from conftest import Server, check
-from conftest import rss_mb
+from conftest import Server, check, rss_mb
 from test_bounded_runs import MANY_SAMPLES
 
 
