@@ -7,6 +7,6 @@ if(LASS_CORE_LTO)
   set_property(TARGET lass_core PROPERTY INTERPROCEDURAL_OPTIMIZATION ON)
 endif()
 # The simulation never reads errno nor traps on floating-point exceptions: sqrt becomes one
-# instruction and libm calls skip the errno wrapper's checks. Values do not change (no
-# contraction, reassociation or fast-math; the reference outputs are bit-identical).
+# instruction. Values do not change (no contraction, reassociation or fast-math; the reference
+# outputs are bit-identical).
 target_compile_options(lass_core PRIVATE -fno-math-errno -fno-trapping-math)

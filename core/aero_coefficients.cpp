@@ -4,6 +4,7 @@
 
 #include "core/aero.h"
 #include "core/constants.h"
+#include "core/remainder.h"
 
 namespace lass {
 namespace {
@@ -87,7 +88,7 @@ AeroCoefficients envelope_coefficients(const AeroTables& t, double alpha_deg, do
     a += 180.0;
     b = std::copysign(180.0, b) - b;
   }
-  a = std::remainder(a, 360.0);
+  a = remainder_of(a, 360.0);
   const double mag = std::abs(a);
   const double sign = a < 0 ? -1.0 : 1.0;
   const double start = L.blend_start_deg;

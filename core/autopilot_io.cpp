@@ -5,11 +5,12 @@
 
 #include "core/aero_surfaces.h"
 #include "core/constants.h"
+#include "core/remainder.h"
 
 namespace lass {
 
 EulerAngles wrapped_difference(const EulerAngles& to, const EulerAngles& from) {
-  const auto wrap = [](double a) { return std::remainder(a, 2 * kPi); };
+  const auto wrap = [](double a) { return remainder_of(a, 2 * kPi); };
   return {wrap(to.theta_rad - from.theta_rad), wrap(to.psi_rad - from.psi_rad),
           wrap(to.phi_rad - from.phi_rad)};
 }

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/constants.h"
+#include "core/remainder.h"
 
 namespace lass {
 
@@ -95,7 +96,7 @@ double oblate_altitude_ft(const EarthModel& earth, const Eigen::Vector3d& r_ft,
 }
 
 double wrap_pi(double angle_rad) {
-  double a = std::remainder(angle_rad, 2.0 * kPi);  // [-pi, pi]
+  double a = remainder_of(angle_rad, 2.0 * kPi);  // [-pi, pi]
   if (a <= -kPi) a += 2.0 * kPi;
   return a;
 }
