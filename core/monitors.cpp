@@ -60,6 +60,12 @@ double total_angle_of_attack(double alpha_rad, double beta_rad) {
   return std::acos(std::clamp(std::cos(alpha_rad) * std::cos(beta_rad), -1.0, 1.0));
 }
 
+double total_angle_of_attack(const Eigen::Vector3d& air_velocity_body_fps) {
+  const double v = air_velocity_body_fps.norm();
+  if (!(v > 0)) return 0.0;
+  return std::acos(std::clamp(air_velocity_body_fps.x() / v, -1.0, 1.0));
+}
+
 std::optional<LimitBreach> entry_limit_breach(const OrbiterLimits& l, const EntryLimitInput& in) {
   auto breach = [&](const char* name, double v, double limit) -> std::optional<LimitBreach> {
     if (v > limit) return LimitBreach{name, v, limit, in.t_s};

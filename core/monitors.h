@@ -63,6 +63,9 @@ struct EntryLimitInput {
 };
 // acos(cos alpha cos beta): the total angle of attack of body X to the air-relative velocity.
 double total_angle_of_attack(double alpha_rad, double beta_rad);
+// The same angle from the body-axis air velocity, acos(V_x / |V|) (= cos alpha cos beta for
+// alpha = atan2(V_z, V_x), beta = atan2(V_y, hypot(V_x, V_z))), without their cosines; 0 at rest.
+double total_angle_of_attack(const Eigen::Vector3d& air_velocity_body_fps);
 // The first limit broken, in the order q, heating, normal load, q-alpha; nothing when all hold.
 std::optional<LimitBreach> entry_limit_breach(const OrbiterLimits& limits,
                                               const EntryLimitInput& in);

@@ -4,7 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <limits>
+#include <vector>
 
 #include "core/abort_outcome.h"
 #include "core/constants.h"
@@ -256,6 +258,22 @@ TEST(EntryLimits, TotalAngleOfAttackCombinesAlphaAndBeta) {
   EXPECT_NEAR(total_angle_of_attack(0, -20 * kDegToRad), 20 * kDegToRad, 1e-12);
   EXPECT_NEAR(total_angle_of_attack(139 * kDegToRad, 0), 139 * kDegToRad, 1e-12);
   EXPECT_GT(total_angle_of_attack(10 * kDegToRad, 10 * kDegToRad), 14 * kDegToRad);
+}
+
+// From the body air velocity: the angle AERO's alpha and beta give, at any attitude, and 0 at rest.
+TEST(EntryLimits, TotalAngleOfAttackFromAirVelocityMatchesAlphaAndBeta) {
+  const std::vector<Eigen::Vector3d> vs = {{3000, 0, 0},        {3000, 150, -80},  {-500, 20, 900},
+                                           {1e-3, 4e-3, -2e-3}, {0, 0, -250},      {12, -7000, 40},
+                                           {-2500, -300, -10},  {5000, 1e-9, 1e-7}};
+  for (const Eigen::Vector3d& v : vs) {
+    const double alpha = std::atan2(v.z(), v.x());
+    const double beta = std::atan2(v.y(), std::hypot(v.x(), v.z()));
+    EXPECT_NEAR(total_angle_of_attack(v), total_angle_of_attack(alpha, beta), 2e-8)
+        << v.transpose();
+  }
+  EXPECT_EQ(total_angle_of_attack(Eigen::Vector3d::Zero()), 0.0);
+  EXPECT_NEAR(total_angle_of_attack(Eigen::Vector3d(1000, 0, 1000)), kPi / 4, 1e-15);
+  EXPECT_NEAR(total_angle_of_attack(Eigen::Vector3d(-1000, 0, 0)), kPi, 1e-15);
 }
 
 // A limit broken on the way is a loss even when the terminal state is met, and it outranks
