@@ -75,7 +75,9 @@ AeroOutput aero(const AeroInput& in, const AtmosphereSample& atmosphere, const A
   // form below is the same angle at any attitude.
   const bool no_sideslip =
       o.airspeed_fps < kBetaMinAirspeedFps && std::abs(vb.y()) < kBetaMinSideVelocityFps;
-  o.beta_rad = no_sideslip ? 0.0 : std::atan2(vb.y(), std::hypot(vb.x(), vb.z()));
+  // sqrt(x^2 + z^2) for hypot: air speeds are far from overflow and underflow, and sqrt is one
+  // instruction where hypot is a libm call (the two can differ in the last bit).
+  o.beta_rad = no_sideslip ? 0.0 : std::atan2(vb.y(), std::sqrt(vb.x() * vb.x() + vb.z() * vb.z()));
 
   o.mach = atmosphere.speed_of_sound_fps > 0 ? o.airspeed_fps / atmosphere.speed_of_sound_fps : 0.0;
   o.q_psf = 0.5 * atmosphere.density_slug_ft3 * o.airspeed_fps * o.airspeed_fps;

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <cstddef>
 
+#include "core/gimbal_trig.h"
+
 namespace lass {
 namespace {
 
@@ -47,25 +49,6 @@ struct GroupSums {
   std::array<double, 3> ty{}, tz{}, td{};  // sum T y', sum T z', sum T d per group
   double sum_d = 0, sum_z = 0;             // over all engines
 };
-
-// sin and cos of a gimbal angle. Within a quarter radian (the gimbal limits are ~0.17 rad) by
-// their Taylor series through x^11 and x^12 (the first term left out is below 1e-17 of the
-// value, so the result is within an ulp or two of libm's), which costs a fifth of a libm call;
-// beyond it, libm. Newton's residual needs accurate values; the Jacobian would not.
-inline void gimbal_sin_cos(double x, double& s, double& c) {
-  if (!(std::abs(x) <= 0.25)) {
-    s = std::sin(x);
-    c = std::cos(x);
-    return;
-  }
-  const double z = x * x;
-  s = x + x * z *
-              (-1.0 / 6 +
-               z * (1.0 / 120 + z * (-1.0 / 5040 + z * (1.0 / 362880 + z * (-1.0 / 39916800)))));
-  c = 1 + z * (-0.5 + z * (1.0 / 24 +
-                           z * (-1.0 / 720 +
-                                z * (1.0 / 40320 + z * (-1.0 / 3628800 + z * (1.0 / 479001600))))));
-}
 
 // Newton's method on the three moment equations of the header (the pitch of group g is
 // bP + s bR). Returns the iterations taken, 0 when it did not converge.
