@@ -5,6 +5,7 @@
 #include "core/aero.h"
 #include "core/constants.h"
 #include "core/remainder.h"
+#include "core/small_angle_trig.h"
 
 namespace lass {
 namespace {
@@ -121,12 +122,14 @@ AeroCoefficients envelope_coefficients(const AeroTables& t, double alpha_deg, do
     cz = (1.0 - w) * cz + w * nz;
     cm = (1.0 - w) * cm + w * nm;
   }
-  const double br = b * kDegToRad, cb = std::cos(br);
+  const double br = b * kDegToRad;
+  double sb, cb;
+  small_angle_sin_cos(br, sb, cb);
   c.cx = cx * cb * cb;
   c.cz = cz * cb * cb;
   c.cm = cm * cb * cb;
   // cy_beta * beta_deg at small beta, bounded by |cy_beta| * 57.3 at 90 deg.
-  const double sb_deg = std::sin(br) * kRadToDeg;
+  const double sb_deg = sb * kRadToDeg;
   c.cy = c.cy_beta * sb_deg;
   c.cl = c.cl_beta * sb_deg;
   c.cn = c.cn_beta * sb_deg;

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <cstddef>
 
-#include "core/gimbal_trig.h"
+#include "core/small_angle_trig.h"
 
 namespace lass {
 namespace {
@@ -56,9 +56,9 @@ int solve_newton(const GroupSums& g, const Eigen::Vector3d& m, const GimbalOptio
                  double& by, double& br) {
   for (int k = 1; k <= o.newton_iterations; ++k) {
     double sp, cp, sy, cy, sr, cr;
-    gimbal_sin_cos(bp, sp, cp);
-    gimbal_sin_cos(by, sy, cy);
-    gimbal_sin_cos(br, sr, cr);
+    small_angle_sin_cos(bp, sp, cp);
+    small_angle_sin_cos(by, sy, cy);
+    small_angle_sin_cos(br, sr, cr);
     // sin and cos of bP - bR, bP, bP + bR by the angle sums.
     const double sn[3] = {sp * cr - cp * sr, sp, sp * cr + cp * sr};
     const double cs[3] = {cp * cr + sp * sr, cp, cp * cr - sp * sr};

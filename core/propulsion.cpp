@@ -7,7 +7,7 @@
 #include <cstddef>
 
 #include "core/constants.h"
-#include "core/gimbal_trig.h"
+#include "core/small_angle_trig.h"
 
 namespace lass {
 namespace {
@@ -41,12 +41,12 @@ double engine_thrust_lbf(const EngineSet& engines, double pressure_psf) {
 // sign). The consistent decomposition of a thrust vector pitched by bP and yawed by bY is
 // (T cos bP cos bY, T sin bY, -T sin bP cos bY): its length is T, the yaw term belongs to Y, and
 // 5.7.3.4 gives F_TZ = -F_T sin(bP) cos(bY), "the minus sign is due to a positive pitch angle
-// creating a force in the negative Z direction". sin and cos by core/gimbal_trig.h.
+// creating a force in the negative Z direction". sin and cos by core/small_angle_trig.h.
 Eigen::Vector3d gimbaled_thrust_body(double thrust_lbf, double pitch_gimbal_rad,
                                      double yaw_gimbal_rad) {
   double sp, cp, sy, cy;
-  gimbal_sin_cos(pitch_gimbal_rad, sp, cp);
-  gimbal_sin_cos(yaw_gimbal_rad, sy, cy);
+  small_angle_sin_cos(pitch_gimbal_rad, sp, cp);
+  small_angle_sin_cos(yaw_gimbal_rad, sy, cy);
   return thrust_lbf * Eigen::Vector3d(cp * cy, sy, -sp * cy);
 }
 
@@ -89,9 +89,9 @@ ThrustSum total_thrust(const EngineSet& engines, double pressure_psf, const Eige
                                                              : nullptr;
     if (!c) {
       // gimbaled_thrust_body(1.0, bp, by) term for term (1.0 * x == x).
-      if (!(by == yaw_of_trig)) yaw_of_trig = by, gimbal_sin_cos(by, sy, cy);
+      if (!(by == yaw_of_trig)) yaw_of_trig = by, small_angle_sin_cos(by, sy, cy);
       double sp, cp;
-      gimbal_sin_cos(bp, sp, cp);
+      small_angle_sin_cos(bp, sp, cp);
       cache[1] = cache[0];
       cache[0] = {bp, by, Eigen::Vector3d(cp * cy, sy, -sp * cy)};
       c = &cache[0];
