@@ -3,6 +3,8 @@
 #include <Eigen/Geometry>
 #include <cmath>
 
+#include "core/small_angle_trig.h"
+
 namespace lass {
 
 namespace {
@@ -82,9 +84,11 @@ Eigen::Matrix3d earth_fixed_to_inertial(double rotation_rad_s, double time_s) {
 
 EulerTrig euler_trig(const EulerAngles& e) {
   EulerTrig t;
+  // Yaw and roll stay small on a launch (within 0.25 rad the series of core/small_angle_trig.h,
+  // libm beyond); pitch turns through 90 deg.
   t.st = std::sin(e.theta_rad), t.ct = std::cos(e.theta_rad);
-  t.sp = std::sin(e.psi_rad), t.cp = std::cos(e.psi_rad);
-  t.sf = std::sin(e.phi_rad), t.cf = std::cos(e.phi_rad);
+  small_angle_sin_cos(e.psi_rad, t.sp, t.cp);
+  small_angle_sin_cos(e.phi_rad, t.sf, t.cf);
   return t;
 }
 
