@@ -267,10 +267,14 @@ ThrustThroughCg thrust_through_cg(const EngineSet& engines, std::span<const doub
 }
 
 int lone_running_engine(std::span<const double> thrust_lbf) {
-  int running = 0, index = -1;
-  for (std::size_t i = 0; i < thrust_lbf.size(); ++i)
-    if (thrust_lbf[i] > 0) ++running, index = static_cast<int>(i);
-  return thrust_lbf.size() >= 2 && running == 1 ? index : -1;
+  if (thrust_lbf.size() < 2) return -1;
+  int index = -1;
+  for (std::size_t i = 0; i < thrust_lbf.size(); ++i) {
+    if (!(thrust_lbf[i] > 0)) continue;
+    if (index >= 0) return -1;  // a second one runs (the usual case: stop looking)
+    index = static_cast<int>(i);
+  }
+  return index;
 }
 
 }  // namespace lass

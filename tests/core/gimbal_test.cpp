@@ -269,5 +269,18 @@ TEST(GimbalModel, NoThrustNoAngles) {
   EXPECT_EQ(g.yaw_rad[1], 0);
 }
 
+// The lone engine: exactly one of two or more engines with positive thrust, else -1.
+TEST(LoneRunningEngine, OnlyWhenExactlyOneOfSeveralRuns) {
+  const double nan = std::nan("");
+  EXPECT_EQ(lone_running_engine(std::vector<double>{}), -1);
+  EXPECT_EQ(lone_running_engine(std::vector<double>{5e5}), -1);  // a single engine is no engine out
+  EXPECT_EQ(lone_running_engine(std::vector<double>{0, 0}), -1);
+  EXPECT_EQ(lone_running_engine(std::vector<double>{0, 4e5}), 1);
+  EXPECT_EQ(lone_running_engine(std::vector<double>{4e5, 0, 0}), 0);
+  EXPECT_EQ(lone_running_engine(std::vector<double>{0, 4e5, 3e5}), -1);
+  EXPECT_EQ(lone_running_engine(std::vector<double>{nan, 4e5, -1}), 1);  // NaN, negative: off
+  EXPECT_EQ(lone_running_engine(std::vector<double>(12, 3e5)), -1);
+}
+
 }  // namespace
 }  // namespace lass
