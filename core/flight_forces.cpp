@@ -44,6 +44,12 @@ double insertion_fraction(const FlightContext& c, const FlightState& s, const Bo
 
 Environment environment(const FlightContext& c, const FlightState& s, const RigidBodyState& x) {
   Environment en;
+  environment(c, s, x, en);
+  return en;
+}
+
+void environment(const FlightContext& c, const FlightState& s, const RigidBodyState& x,
+                 Environment& en) {
   en.altitude_ft = oblate_altitude_ft(c.sc.earth, x.position_ft, c.pole_unit);
   const AtmosphereProperties a = dimensional(atmos3(en.altitude_ft * kMPerFt));
   en.atmosphere.pressure_psf = a.pressure_psf;
@@ -63,7 +69,6 @@ Environment environment(const FlightContext& c, const FlightState& s, const Rigi
   en.aero = aero(ai, en.atmosphere, s.cfg->aero, en.mass);
   en.euler = x.euler;
   en.body_to_platform = ai.body_from_platform.transpose();
-  return en;
 }
 
 ThrustSum unlimited_thrust(const FlightState& s, const Environment& en) {

@@ -9,6 +9,10 @@ namespace lass {
 
 // ATMOS3 + AERO + FAT of the state's configuration and mass at the rigid-body state `x`.
 Environment environment(const FlightContext& c, const FlightState& s, const RigidBodyState& x);
+// The same, written into `en` (every member), which may be s.env itself: the minor cycle's own
+// environment without a copy of the whole struct.
+void environment(const FlightContext& c, const FlightState& s, const RigidBodyState& x,
+                 Environment& en);
 
 // Unlimited thrust of the state's configuration with its present gimbals, at `en`'s pressure.
 ThrustSum unlimited_thrust(const FlightState& s, const Environment& en);

@@ -295,7 +295,7 @@ class Fun {
   // The autopilot's pass at the state just flown, with the environment of that state (which the
   // next minor cycle and the next guidance cycle use too).
   void run_autopilot(int pass) {
-    s_.env = environment(c_, s_, s_.body);
+    environment(c_, s_, s_.body, s_.env);
     // ATENG at this pressure: total_thrust's thrust_per_engine_lbf at EPT = 1 (x * 1.0 == x),
     // without summing the engines' forces and moments, which are not needed here.
     const double per_engine_lbf =
