@@ -44,6 +44,12 @@ double heating_rate_btu_ft2_s(double density_ratio, double airspeed_fps) {
 AeroOutput aero(const AeroInput& in, const AtmosphereSample& atmosphere, const AeroTables& tables,
                 const MassPoint& cg) {
   AeroOutput o;
+  aero(in, atmosphere, tables, cg, o);
+  return o;
+}
+
+void aero(const AeroInput& in, const AtmosphereSample& atmosphere, const AeroTables& tables,
+          const MassPoint& cg, AeroOutput& o) {
   o.altitude_ft = in.altitude_ft;
   o.pressure_psf = atmosphere.pressure_psf;
   const Eigen::Vector3d& r = in.position_platform_ft;
@@ -105,7 +111,6 @@ AeroOutput aero(const AeroInput& in, const AtmosphereSample& atmosphere, const A
                                                  c.cn_rate * ref.span_ft);
 
   o.heating_btu_ft2_s = heating_rate_btu_ft2_s(atmosphere.density_ratio, o.airspeed_fps);
-  return o;
 }
 
 }  // namespace lass

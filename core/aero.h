@@ -90,6 +90,10 @@ struct AeroOutput {
 // AERO for one configuration's tables at centre of gravity `cg`.
 AeroOutput aero(const AeroInput& in, const AtmosphereSample& atmosphere, const AeroTables& tables,
                 const MassPoint& cg);
+// The same, written into `o` (every member; the inputs must not lie inside it): the minor
+// cycle's environment takes it without a copy.
+void aero(const AeroInput& in, const AtmosphereSample& atmosphere, const AeroTables& tables,
+          const MassPoint& cg, AeroOutput& o);
 
 // Stagnation-point heating rate, BTU/ft^2/s (5.5.2): 17600 sqrt(rho/rho_SL) (V/26000)^3.15,
 // zero below 10 ft/s.

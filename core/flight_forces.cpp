@@ -66,7 +66,7 @@ void environment(const FlightContext& c, const FlightState& s, const RigidBodySt
   ai.body_rates_rad_s = x.body_rates_rad_s;
   ai.altitude_ft = en.altitude_ft;
   ai.wind_platform_fps = wind_platform_fps(c.sc.wind, en.altitude_ft, x.position_ft, c.pole_unit);
-  en.aero = aero(ai, en.atmosphere, s.cfg->aero, en.mass);
+  aero(ai, en.atmosphere, s.cfg->aero, en.mass, en.aero);
   en.euler = x.euler;
   en.body_to_platform = ai.body_from_platform.transpose();
 }
