@@ -130,6 +130,13 @@ double IdealAutopilot::acc(AccAxisState& a, int ij, int prev, bool residual, boo
 
 AutopilotOutput IdealAutopilot::step(const Configuration& config, const AutopilotInput& in) {
   AutopilotOutput out;
+  step(config, in, out);
+  return out;
+}
+
+void IdealAutopilot::step(const Configuration& config, const AutopilotInput& in,
+                          AutopilotOutput& out) {
+  out = AutopilotOutput{};
   const int ij = ((in.pass - 1) % 5 + 5) % 5;  // J = 1..5 -> 0..4
   const int prev = (ij + 4) % 5;               // IJ + 4 on the first pass, IJ - 1 after
   const bool first = ij == 0;
@@ -227,7 +234,7 @@ AutopilotOutput IdealAutopilot::step(const Configuration& config, const Autopilo
         }
       }
     }
-    return out;
+    return;
   }
 
   // 5.7.3.1: total thrust below T_MIN, gimbals zero.
@@ -235,13 +242,13 @@ AutopilotOutput IdealAutopilot::step(const Configuration& config, const Autopilo
   for (double t : in.thrust_per_engine_lbf) total += t;
   if (total < p_.min_thrust_lbf) {
     out.thrust_below_min = true;
-    return out;
+    return;
   }
   const Eigen::Vector3d moment = out.commanded_moment_ftlbf + untrimmed;
   if (const int lone = lone_running_engine(in.thrust_per_engine_lbf); lone >= 0) {
     one_engine_left(config.engines, lone, in.thrust_per_engine_lbf[static_cast<std::size_t>(lone)],
                     in.mass.cg_ft, moment, out);
-    return out;
+    return;
   }
   const GimbalSolution g =
       solve_gimbals(config.engines, in.thrust_per_engine_lbf, in.mass.cg_ft, moment, p_.gimbal,
@@ -253,7 +260,6 @@ AutopilotOutput IdealAutopilot::step(const Configuration& config, const Autopilo
   out.pitch_gimbal_saturated = g.pitch_saturated;
   out.yaw_gimbal_saturated = g.yaw_saturated;
   out.moment_unreachable = g.moment_unreachable;
-  return out;
 }
 
 }  // namespace lass

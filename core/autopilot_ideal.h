@@ -73,6 +73,9 @@ class IdealAutopilot {
 
   // One pass. `config` is the flying configuration (engines, limits); in.pass is J.
   AutopilotOutput step(const Configuration& config, const AutopilotInput& in);
+  // The same, into `out` (reset first; `in` must not point into it): the sequencer's own
+  // output without a copy of the struct.
+  void step(const Configuration& config, const AutopilotInput& in, AutopilotOutput& out);
 
   // Forget all histories (a new run).
   void reset();

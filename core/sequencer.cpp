@@ -324,7 +324,10 @@ class Fun {
     in.q_psf = s_.env.aero.q_psf;
     in.mach = s_.env.aero.mach;
     const bool use_conventional = c_.sc.autopilot == AutopilotKind::kConventional && s_.engines_on;
-    s_.ap = use_conventional ? s_.conventional.step(*s_.cfg, in) : s_.ideal.step(*s_.cfg, in);
+    if (use_conventional)
+      s_.ap = s_.conventional.step(*s_.cfg, in);
+    else
+      s_.ideal.step(*s_.cfg, in, s_.ap);  // in place: no copy of the output
   }
 
   void track_peaks() {
