@@ -44,6 +44,12 @@ double heating_rate_btu_ft2_s(double density_ratio, double airspeed_fps) {
 AeroOutput aero(const AeroInput& in, const AtmosphereSample& atmosphere, const AeroTables& tables,
                 const MassPoint& cg) {
   AeroOutput o;
+  aero(in, atmosphere, tables, cg, o);
+  return o;
+}
+
+void aero(const AeroInput& in, const AtmosphereSample& atmosphere, const AeroTables& tables,
+          const MassPoint& cg, AeroOutput& o) {
   o.altitude_ft = in.altitude_ft;
   o.pressure_psf = atmosphere.pressure_psf;
   const Eigen::Vector3d& r = in.position_platform_ft;
@@ -75,7 +81,9 @@ AeroOutput aero(const AeroInput& in, const AtmosphereSample& atmosphere, const A
   // form below is the same angle at any attitude.
   const bool no_sideslip =
       o.airspeed_fps < kBetaMinAirspeedFps && std::abs(vb.y()) < kBetaMinSideVelocityFps;
-  o.beta_rad = no_sideslip ? 0.0 : std::atan2(vb.y(), std::hypot(vb.x(), vb.z()));
+  // sqrt(x^2 + z^2) for hypot: air speeds are far from overflow and underflow, and sqrt is one
+  // instruction where hypot is a libm call (the two can differ in the last bit).
+  o.beta_rad = no_sideslip ? 0.0 : std::atan2(vb.y(), std::sqrt(vb.x() * vb.x() + vb.z() * vb.z()));
 
   o.mach = atmosphere.speed_of_sound_fps > 0 ? o.airspeed_fps / atmosphere.speed_of_sound_fps : 0.0;
   o.q_psf = 0.5 * atmosphere.density_slug_ft3 * o.airspeed_fps * o.airspeed_fps;
@@ -103,7 +111,6 @@ AeroOutput aero(const AeroInput& in, const AtmosphereSample& atmosphere, const A
                                                  c.cn_rate * ref.span_ft);
 
   o.heating_btu_ft2_s = heating_rate_btu_ft2_s(atmosphere.density_ratio, o.airspeed_fps);
-  return o;
 }
 
 }  // namespace lass

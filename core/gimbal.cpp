@@ -6,6 +6,8 @@
 #include <cmath>
 #include <cstddef>
 
+#include "core/small_angle_trig.h"
+
 namespace lass {
 namespace {
 
@@ -48,34 +50,15 @@ struct GroupSums {
   double sum_d = 0, sum_z = 0;             // over all engines
 };
 
-// sin and cos of a gimbal angle. Within a quarter radian (the gimbal limits are ~0.17 rad) by
-// their Taylor series through x^11 and x^12 (the first term left out is below 1e-17 of the
-// value, so the result is within an ulp or two of libm's), which costs a fifth of a libm call;
-// beyond it, libm. Newton's residual needs accurate values; the Jacobian would not.
-inline void gimbal_sin_cos(double x, double& s, double& c) {
-  if (!(std::abs(x) <= 0.25)) {
-    s = std::sin(x);
-    c = std::cos(x);
-    return;
-  }
-  const double z = x * x;
-  s = x + x * z *
-              (-1.0 / 6 +
-               z * (1.0 / 120 + z * (-1.0 / 5040 + z * (1.0 / 362880 + z * (-1.0 / 39916800)))));
-  c = 1 + z * (-0.5 + z * (1.0 / 24 +
-                           z * (-1.0 / 720 +
-                                z * (1.0 / 40320 + z * (-1.0 / 3628800 + z * (1.0 / 479001600))))));
-}
-
 // Newton's method on the three moment equations of the header (the pitch of group g is
 // bP + s bR). Returns the iterations taken, 0 when it did not converge.
 int solve_newton(const GroupSums& g, const Eigen::Vector3d& m, const GimbalOptions& o, double& bp,
                  double& by, double& br) {
   for (int k = 1; k <= o.newton_iterations; ++k) {
     double sp, cp, sy, cy, sr, cr;
-    gimbal_sin_cos(bp, sp, cp);
-    gimbal_sin_cos(by, sy, cy);
-    gimbal_sin_cos(br, sr, cr);
+    small_angle_sin_cos(bp, sp, cp);
+    small_angle_sin_cos(by, sy, cy);
+    small_angle_sin_cos(br, sr, cr);
     // sin and cos of bP - bR, bP, bP + bR by the angle sums.
     const double sn[3] = {sp * cr - cp * sr, sp, sp * cr + cp * sr};
     const double cs[3] = {cp * cr + sp * sr, cp, cp * cr - sp * sr};
@@ -284,10 +267,14 @@ ThrustThroughCg thrust_through_cg(const EngineSet& engines, std::span<const doub
 }
 
 int lone_running_engine(std::span<const double> thrust_lbf) {
-  int running = 0, index = -1;
-  for (std::size_t i = 0; i < thrust_lbf.size(); ++i)
-    if (thrust_lbf[i] > 0) ++running, index = static_cast<int>(i);
-  return thrust_lbf.size() >= 2 && running == 1 ? index : -1;
+  if (thrust_lbf.size() < 2) return -1;
+  int index = -1;
+  for (std::size_t i = 0; i < thrust_lbf.size(); ++i) {
+    if (!(thrust_lbf[i] > 0)) continue;
+    if (index >= 0) return -1;  // a second one runs (the usual case: stop looking)
+    index = static_cast<int>(i);
+  }
+  return index;
 }
 
 }  // namespace lass

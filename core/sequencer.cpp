@@ -295,7 +295,7 @@ class Fun {
   // The autopilot's pass at the state just flown, with the environment of that state (which the
   // next minor cycle and the next guidance cycle use too).
   void run_autopilot(int pass) {
-    s_.env = environment(c_, s_, s_.body);
+    environment(c_, s_, s_.body, s_.env);
     // ATENG at this pressure: total_thrust's thrust_per_engine_lbf at EPT = 1 (x * 1.0 == x),
     // without summing the engines' forces and moments, which are not needed here.
     const double per_engine_lbf =
@@ -324,15 +324,22 @@ class Fun {
     in.q_psf = s_.env.aero.q_psf;
     in.mach = s_.env.aero.mach;
     const bool use_conventional = c_.sc.autopilot == AutopilotKind::kConventional && s_.engines_on;
-    s_.ap = use_conventional ? s_.conventional.step(*s_.cfg, in) : s_.ideal.step(*s_.cfg, in);
+    if (use_conventional)
+      s_.ap = s_.conventional.step(*s_.cfg, in);
+    else
+      s_.ideal.step(*s_.cfg, in, s_.ap);  // in place: no copy of the output
   }
 
   void track_peaks() {
     const AeroOutput& aero = s_.env.aero;
     // Once per cycle, for the abort's limits and the q-alpha under thrust (not needed in a coast).
-    const double total_alpha = s_.abort_commanded || s_.engines_on
-                                   ? total_angle_of_attack(aero.alpha_rad, aero.beta_rad)
-                                   : 0.0;
+    // AERO's beta rule (zero at rest) kept: the side velocity it ignored is left out here too.
+    const Eigen::Vector3d& vb = aero.air_velocity_body_fps;
+    const double total_alpha =
+        s_.abort_commanded || s_.engines_on
+            ? total_angle_of_attack(aero.beta_rad == 0.0 ? Eigen::Vector3d(vb.x(), 0.0, vb.z())
+                                                         : vb)
+            : 0.0;
     if (s_.abort_commanded) {
       AbortSummary& a = *s_.result.abort;
       EntryLimitInput lim;
