@@ -348,12 +348,16 @@ json montecarlo_row_to_json(const MonteCarloStudy& study, const MonteCarloRow& r
   return j;
 }
 
-MonteCarloRow montecarlo_row_from_json(const MonteCarloStudy& study, const json& j) {
+MonteCarloRow montecarlo_row_from_json(const MonteCarloStudy& study, const json& j,
+                                       bool with_inputs) {
   MonteCarloRow r;
   r.case_index = j.at("case").get<std::size_t>();
   if (j.contains("abort_time_s")) r.abort_time_s = j["abort_time_s"].get<double>();
-  for (const auto& p : study.base.dispersions.parameters)
-    r.inputs.push_back(j.at("inputs").at(p.path).get<double>());
+  if (with_inputs)
+    for (const auto& p : study.base.dispersions.parameters)
+      r.inputs.push_back(j.at("inputs").at(p.path).get<double>());
+  else
+    r.inputs = case_inputs(study, r.case_index);
   r.success = j.at("success").get<bool>();
   r.status = j.at("status").get<std::string>();
   r.termination_reason = j.at("termination_reason").get<std::string>();
@@ -366,7 +370,10 @@ MonteCarloRow montecarlo_row_from_json(const MonteCarloStudy& study, const json&
   return r;
 }
 
-json montecarlo_to_json(const MonteCarloStudy& study, const MonteCarloResult& r) {
+namespace {
+
+// montecarlo_to_json's document with an empty `rows` array (its summary is of every row).
+json document_without_rows(const MonteCarloStudy& study, const MonteCarloResult& r) {
   const Dispersions& d = study.base.dispersions;
   json params = json::array();
   for (const auto& p : d.parameters) {
@@ -393,13 +400,9 @@ json montecarlo_to_json(const MonteCarloStudy& study, const MonteCarloResult& r)
                   {"cases", d.cases},
                   {"parameters", params},
                   {"abort_times_s", study.abort_times_s}};
-  json rows = json::array();
   std::size_t successes = 0;
-  for (const MonteCarloRow& row : r.rows) {
-    rows.push_back(montecarlo_row_to_json(study, row));
-    successes += row.success ? 1 : 0;
-  }
-  doc["rows"] = rows;
+  for (const MonteCarloRow& row : r.rows) successes += row.success ? 1 : 0;
+  doc["rows"] = json::array();
   json summary = probability_json(successes, r.rows.size());
   summary["cases"] = r.cases_done;
   summary["flights"] = r.rows.size();
@@ -431,6 +434,51 @@ json montecarlo_to_json(const MonteCarloStudy& study, const MonteCarloResult& r)
     doc["by_abort_time"] = by;
   }
   return doc;
+}
+
+}  // namespace
+
+json montecarlo_to_json(const MonteCarloStudy& study, const MonteCarloResult& r) {
+  json doc = document_without_rows(study, r);
+  json& rows = doc["rows"];
+  for (const MonteCarloRow& row : r.rows) rows.push_back(montecarlo_row_to_json(study, row));
+  return doc;
+}
+
+// The rows' depth in the printed document (dump(1)): document, `rows`, row.
+constexpr std::size_t kRowIndent = 2;
+
+// dump(1) indents by depth alone, and JSON strings carry no raw newline: a row's text at depth
+// kRowIndent is its own dump(1) with every line indented kRowIndent more.
+std::string montecarlo_row_text(const MonteCarloStudy& study, const MonteCarloRow& r) {
+  const std::string own = montecarlo_row_to_json(study, r).dump(1);
+  std::string out(kRowIndent, ' ');
+  out.reserve(own.size() + own.size() / 8);
+  for (char c : own) {
+    out.push_back(c);
+    if (c == '\n') out.append(kRowIndent, ' ');
+  }
+  return out;
+}
+
+std::string montecarlo_document_text(const MonteCarloStudy& study, const MonteCarloResult& r,
+                                     const std::vector<std::string>* row_texts) {
+  if (row_texts && row_texts->size() != r.rows.size())
+    throw std::logic_error("montecarlo_document_text: one text per row");
+  // The document with its rows' array empty, which dump(1) prints "[]" at depth 1 (a string's
+  // quote inside it is escaped, so this text stands once); the rows go in between.
+  const std::string head = document_without_rows(study, r).dump(1);
+  const std::string empty = "\n \"rows\": []";
+  const std::size_t at = head.find(empty);
+  if (at == std::string::npos || r.rows.empty()) return head;
+  std::string out = head.substr(0, at + empty.size() - 1);  // up to and with the '['
+  for (std::size_t i = 0; i < r.rows.size(); ++i) {
+    out += i ? ",\n" : "\n";
+    out += row_texts ? (*row_texts)[i] : montecarlo_row_text(study, r.rows[i]);
+  }
+  out += "\n ]";
+  out.append(head, at + empty.size(), std::string::npos);
+  return out;
 }
 
 std::string montecarlo_csv(const MonteCarloStudy& study, const MonteCarloResult& r) {

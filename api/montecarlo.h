@@ -94,7 +94,17 @@ MonteCarloResult run_montecarlo(const MonteCarloStudy& study, unsigned jobs = 0,
 // {study, rows, summary, by_abort_time (with abort times)}: what `lass montecarlo` prints.
 nlohmann::json montecarlo_to_json(const MonteCarloStudy& study, const MonteCarloResult& r);
 nlohmann::json montecarlo_row_to_json(const MonteCarloStudy& study, const MonteCarloRow& r);
-MonteCarloRow montecarlo_row_from_json(const MonteCarloStudy& study, const nlohmann::json& j);
+// A row without `inputs` (`with_inputs` false) takes its case's draws (case_inputs): they are a
+// function of the seed and the case, so an MPI rank need not send them.
+MonteCarloRow montecarlo_row_from_json(const MonteCarloStudy& study, const nlohmann::json& j,
+                                       bool with_inputs = true);
+
+// The printed document, montecarlo_to_json(...).dump(1) byte for byte, with its rows' text
+// spliced in: `row_texts` (one per row of `r`, montecarlo_row_text's) lets rows be formatted where
+// they were flown, an MPI rank's on that rank; without it the rows are formatted here.
+std::string montecarlo_row_text(const MonteCarloStudy& study, const MonteCarloRow& r);
+std::string montecarlo_document_text(const MonteCarloStudy& study, const MonteCarloResult& r,
+                                     const std::vector<std::string>* row_texts = nullptr);
 std::string montecarlo_csv(const MonteCarloStudy& study, const MonteCarloResult& r);
 
 // Two-sided Clopper-Pearson interval of `successes` in `n` at `confidence` (0.90: 5 % in each

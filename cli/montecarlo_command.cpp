@@ -56,9 +56,12 @@ void add_montecarlo_command(CLI::App& app, int& exit_code) {
         return;
       }
       std::optional<api::MonteCarloResult> result;
+      std::vector<std::string> row_texts;  // formatted by the ranks that flew them
       if (o->mpi) {
-        result = run_montecarlo_mpi(study, o->jobs.value_or(1));
-        if (!result) return;  // not rank 0: rank 0 prints
+        auto merged = run_montecarlo_mpi(study, o->jobs.value_or(1));
+        if (!merged) return;  // not rank 0: rank 0 prints
+        result = std::move(merged->result);
+        row_texts = std::move(merged->row_texts);
       } else {
         result = api::run_montecarlo(study, o->jobs.value_or(0));
       }
@@ -71,7 +74,8 @@ void add_montecarlo_command(CLI::App& app, int& exit_code) {
         }
         out << api::montecarlo_csv(study, *result);
       }
-      std::cout << api::montecarlo_to_json(study, *result).dump(1) << "\n";
+      std::cout << api::montecarlo_document_text(study, *result, o->mpi ? &row_texts : nullptr)
+                << "\n";
     } catch (const api::ValidationError& e) {
       std::cerr << api::describe(e);
       exit_code = kExitBadInput;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #ifdef LASS_HAVE_MPI
@@ -13,61 +14,109 @@ namespace lass::cli {
 
 #ifdef LASS_HAVE_MPI
 
-std::optional<api::MonteCarloResult> run_montecarlo_mpi(const api::MonteCarloStudy& study,
-                                                        unsigned jobs_per_rank) {
+namespace {
+
+// Rank 0: every rank's `text` concatenated, with each rank's length and offset.
+struct Gathered {
+  std::string all;
+  std::vector<int> lengths, offsets;
+  std::string_view part(int r) const {
+    const auto i = static_cast<std::size_t>(r);
+    return std::string_view(all).substr(static_cast<std::size_t>(offsets[i]),
+                                        static_cast<std::size_t>(lengths[i]));
+  }
+};
+
+Gathered gather_text(const std::string& text, int rank, int size) {
+  Gathered g;
+  const int length = static_cast<int>(text.size());
+  g.lengths.resize(rank == 0 ? static_cast<std::size_t>(size) : 0);
+  g.offsets.resize(g.lengths.size());
+  MPI_Gather(&length, 1, MPI_INT, g.lengths.data(), 1, MPI_INT, 0, MPI_COMM_WORLD);
+  if (rank == 0) {
+    int total = 0;
+    for (std::size_t r = 0; r < g.lengths.size(); ++r) {
+      g.offsets[r] = total;
+      total += g.lengths[r];
+    }
+    g.all.resize(static_cast<std::size_t>(total));
+  }
+  MPI_Gatherv(text.data(), length, MPI_CHAR, g.all.data(), g.lengths.data(), g.offsets.data(),
+              MPI_CHAR, 0, MPI_COMM_WORLD);
+  return g;
+}
+
+}  // namespace
+
+std::optional<MergedStudy> run_montecarlo_mpi(const api::MonteCarloStudy& study,
+                                              unsigned jobs_per_rank) {
   int initialised = 0;
   MPI_Initialized(&initialised);
   if (!initialised) MPI_Init(nullptr, nullptr);
   int rank = 0, size = 1;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   MPI_Comm_size(MPI_COMM_WORLD, &size);
-  const api::MonteCarloResult mine = api::run_montecarlo(
+  api::MonteCarloResult mine = api::run_montecarlo(
       study, jobs_per_rank, {}, static_cast<std::size_t>(size), static_cast<std::size_t>(rank));
+  // This rank's rows as printed, one after another, and each one's length.
+  std::string texts;
   nlohmann::json share = {{"cases_done", mine.cases_done}, {"complete", mine.complete}};
+  share["text_lengths"] = nlohmann::json::array();
   share["rows"] = nlohmann::json::array();
-  for (const auto& row : mine.rows)
-    share["rows"].push_back(api::montecarlo_row_to_json(study, row));
-  const std::string text = share.dump();
-
-  const int length = static_cast<int>(text.size());
-  std::vector<int> lengths(rank == 0 ? size : 0), offsets(rank == 0 ? size : 0);
-  MPI_Gather(&length, 1, MPI_INT, lengths.data(), 1, MPI_INT, 0, MPI_COMM_WORLD);
-  std::string all;
-  if (rank == 0) {
-    int total = 0;
-    for (int r = 0; r < size; ++r) {
-      offsets[static_cast<std::size_t>(r)] = total;
-      total += lengths[static_cast<std::size_t>(r)];
+  for (const auto& row : mine.rows) {
+    const std::string t = api::montecarlo_row_text(study, row);
+    texts += t;
+    share["text_lengths"].push_back(t.size());
+    if (rank != 0) {  // rank 0 keeps its own rows as they are
+      nlohmann::json j = api::montecarlo_row_to_json(study, row);
+      j.erase("inputs");
+      share["rows"].push_back(std::move(j));
     }
-    all.resize(static_cast<std::size_t>(total));
   }
-  MPI_Gatherv(text.data(), length, MPI_CHAR, all.data(), lengths.data(), offsets.data(), MPI_CHAR,
-              0, MPI_COMM_WORLD);
+  const Gathered shares = gather_text(share.dump(), rank, size);
+  const Gathered row_texts = gather_text(texts, rank, size);
   MPI_Finalize();
   if (rank != 0) return std::nullopt;
 
+  struct Flown {
+    api::MonteCarloRow row;
+    std::string_view text;
+  };
+  std::vector<Flown> flown;
   api::MonteCarloResult out;
   out.cases_done = 0;
   for (int r = 0; r < size; ++r) {
-    const auto at = static_cast<std::size_t>(offsets[static_cast<std::size_t>(r)]);
-    const auto n = static_cast<std::size_t>(lengths[static_cast<std::size_t>(r)]);
-    const nlohmann::json part = nlohmann::json::parse(all.substr(at, n));
+    const nlohmann::json part = nlohmann::json::parse(shares.part(r));
     out.cases_done += part.at("cases_done").get<std::size_t>();
     out.complete = out.complete && part.at("complete").get<bool>();
-    for (const auto& row : part.at("rows"))
-      out.rows.push_back(api::montecarlo_row_from_json(study, row));
+    const std::string_view text = row_texts.part(r);
+    std::size_t at = 0;
+    const auto& lengths = part.at("text_lengths");
+    for (std::size_t i = 0; i < lengths.size(); ++i) {
+      const auto n = lengths[i].get<std::size_t>();
+      flown.push_back(
+          {r == 0 ? std::move(mine.rows[i])
+                  : api::montecarlo_row_from_json(study, part.at("rows")[i], /*with_inputs=*/false),
+           text.substr(at, n)});
+      at += n;
+    }
   }
   // Case order, then abort-time order (each rank's rows are already in that order).
-  std::stable_sort(out.rows.begin(), out.rows.end(),
-                   [](const api::MonteCarloRow& a, const api::MonteCarloRow& b) {
-                     return a.case_index < b.case_index;
-                   });
-  return out;
+  std::stable_sort(flown.begin(), flown.end(), [](const Flown& a, const Flown& b) {
+    return a.row.case_index < b.row.case_index;
+  });
+  MergedStudy merged;
+  for (auto& f : flown) {
+    merged.row_texts.emplace_back(f.text);
+    out.rows.push_back(std::move(f.row));
+  }
+  merged.result = std::move(out);
+  return merged;
 }
 
 #else
 
-std::optional<api::MonteCarloResult> run_montecarlo_mpi(const api::MonteCarloStudy&, unsigned) {
+std::optional<MergedStudy> run_montecarlo_mpi(const api::MonteCarloStudy&, unsigned) {
   throw MpiUnavailable("this lass was built without MPI (install libopenmpi-dev: scripts/setup)");
 }
 

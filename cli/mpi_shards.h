@@ -2,12 +2,16 @@
 // `lass montecarlo --mpi`: the study's cases sharded over the MPI ranks (Open MPI; mpirun, srun).
 // Static cyclic shares: rank r flies the cases k with k % size == r. A case's cost varies little
 // within a study and is unrelated to its index, so cyclic shares balance to within a case or two
-// with no coordinator rank sitting idle and no messages while the cases fly; rank 0 then gathers
-// every rank's rows (as JSON text, whose numbers read back as the same doubles) and returns them
-// in case order, so it prints the single-process document byte for byte.
+// with no coordinator rank sitting idle and no messages while the cases fly. Each rank then
+// formats its own rows' text for the printed document (the largest serial part otherwise) and
+// sends it with the rows' figures (as JSON, whose numbers read back as the same doubles; without
+// the drawn inputs, which rank 0 redraws from the case index); rank 0 merges them in case order,
+// so it prints the single-process document byte for byte.
 
 #include <optional>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "api/montecarlo.h"
 
@@ -17,9 +21,15 @@ struct MpiUnavailable : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// Every rank's rows in case order, with each row's text for api::montecarlo_document_text.
+struct MergedStudy {
+  api::MonteCarloResult result;
+  std::vector<std::string> row_texts;
+};
+
 // Rank 0: every rank's rows, merged; the other ranks: nullopt. Initialises and finalises MPI.
 // Throws MpiUnavailable when this build has no MPI.
-std::optional<api::MonteCarloResult> run_montecarlo_mpi(const api::MonteCarloStudy& study,
-                                                        unsigned jobs_per_rank);
+std::optional<MergedStudy> run_montecarlo_mpi(const api::MonteCarloStudy& study,
+                                              unsigned jobs_per_rank);
 
 }  // namespace lass::cli

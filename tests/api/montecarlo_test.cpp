@@ -203,6 +203,32 @@ TEST(MonteCarlo, SameDocumentForAnyThreadCountAndAnyShards) {
   EXPECT_EQ(montecarlo_to_json(s, merged).dump(), expected);
 }
 
+// The printed text spliced from row texts is dump(1) of the document, byte for byte: rows
+// formatted here or handed in (as MPI ranks format theirs), with and without abort times, and
+// with no rows at all; a row read back without its inputs redraws them.
+TEST(MonteCarlo, DocumentTextIsTheDocumentsDumpWithRowsFormattedAnywhere) {
+  const MonteCarloStudy s = study_from_json(small_study(4), "s");
+  MonteCarloResult r = run_montecarlo(s, 2);
+  EXPECT_EQ(montecarlo_document_text(s, r), montecarlo_to_json(s, r).dump(1));
+  std::vector<std::string> texts;
+  for (const auto& row : r.rows) texts.push_back(montecarlo_row_text(s, row));
+  EXPECT_EQ(montecarlo_document_text(s, r, &texts), montecarlo_to_json(s, r).dump(1));
+  texts.pop_back();
+  EXPECT_THROW(montecarlo_document_text(s, r, &texts), std::logic_error);
+  json without = montecarlo_row_to_json(s, r.rows[3]);
+  without.erase("inputs");
+  EXPECT_EQ(montecarlo_row_from_json(s, without, false).inputs, r.rows[3].inputs);
+  r.rows.clear();
+  r.complete = false;
+  EXPECT_EQ(montecarlo_document_text(s, r), montecarlo_to_json(s, r).dump(1));
+
+  json doc = small_study(2);
+  doc["abort"] = builtin_scenario("abort-auto")["abort"];
+  const MonteCarloStudy a = study_from_json(doc, "a", {std::nullopt, std::nullopt, "130:150:20"});
+  const MonteCarloResult ra = run_montecarlo(a, 2);
+  EXPECT_EQ(montecarlo_document_text(a, ra), montecarlo_to_json(a, ra).dump(1));
+}
+
 TEST(MonteCarlo, ARowIsTheSingleRunOfItsCaseScenario) {
   const MonteCarloStudy s = study_from_json(small_study(3), "s");
   const json doc = montecarlo_to_json(s, run_montecarlo(s, 2));
