@@ -289,42 +289,61 @@ json case_scenario(const MonteCarloStudy& study, std::size_t k,
 MonteCarloResult run_montecarlo(const MonteCarloStudy& study, unsigned jobs,
                                 const MonteCarloControl& control, std::size_t stride,
                                 std::size_t offset) {
-  std::vector<std::size_t> share;
-  for (std::size_t k = offset; k < study.base.dispersions.cases;
-       k += std::max<std::size_t>(stride, 1))
-    share.push_back(k);
-  std::vector<std::vector<MonteCarloRow>> per_case(share.size());
+  const std::size_t cases = study.base.dispersions.cases;
+  stride = std::max<std::size_t>(stride, 1);
+  std::size_t total = 0;  // of the share, for the progress
+  for (std::size_t k = offset; k < cases; k += stride) ++total;
+  std::size_t next_of_share = offset;
+  auto take = [&]() -> std::optional<std::size_t> {
+    if (control.next_case) return control.next_case();
+    if (next_of_share >= cases) return std::nullopt;
+    const std::size_t k = next_of_share;
+    next_of_share += stride;
+    return k;
+  };
   if (jobs == 0) jobs = std::max(1u, std::thread::hardware_concurrency());
   std::mutex mutex;
-  std::size_t next = 0, done = 0;
+  std::vector<std::pair<std::size_t, std::vector<MonteCarloRow>>> flown;  // (case, rows)
+  std::size_t started = 0;
+  bool exhausted = false;
   auto work = [&] {
     for (;;) {
-      std::size_t i;
+      std::optional<std::size_t> k;
       {
         const std::lock_guard<std::mutex> lock(mutex);
-        if (next >= share.size()) return;
+        if (exhausted) return;
         if (control.stop && control.stop->load(std::memory_order_relaxed)) return;
-        i = next++;
+        k = take();
+        if (!k) {
+          exhausted = true;
+          return;
+        }
+        ++started;
       }
-      per_case[i] = fly_case(study, share[i]);
-      if (control.on_case) control.on_case(share[i], per_case[i]);
+      std::vector<MonteCarloRow> rows = fly_case(study, *k);
+      if (control.on_case) control.on_case(*k, rows);
       std::size_t d;
       {
         const std::lock_guard<std::mutex> lock(mutex);
-        d = ++done;
+        flown.emplace_back(*k, std::move(rows));
+        d = flown.size();
       }
-      if (control.on_progress) control.on_progress(d, share.size());
+      if (control.on_progress) control.on_progress(d, control.next_case ? cases : total);
     }
   };
   std::vector<std::thread> pool;
-  for (unsigned j = 1; j < std::min<std::size_t>(jobs, share.size()); ++j) pool.emplace_back(work);
+  const std::size_t threads = control.next_case ? jobs : std::min<std::size_t>(jobs, total);
+  for (unsigned j = 1; j < threads; ++j) pool.emplace_back(work);
   work();
   for (auto& t : pool) t.join();
+  // Every case started has finished; in case order.
+  std::sort(flown.begin(), flown.end(),
+            [](const auto& a, const auto& b) { return a.first < b.first; });
   MonteCarloResult out;
-  out.cases_done = next;  // cases 0..next-1 of the share were started, and all have finished
-  out.complete = next == share.size();
-  for (std::size_t i = 0; i < next; ++i)
-    for (MonteCarloRow& r : per_case[i]) out.rows.push_back(std::move(r));
+  out.cases_done = started;
+  out.complete = exhausted || (!control.next_case && started == total);
+  for (auto& [k, rows] : flown)
+    for (MonteCarloRow& r : rows) out.rows.push_back(std::move(r));
   return out;
 }
 

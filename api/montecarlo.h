@@ -82,11 +82,15 @@ struct MonteCarloControl {
   // Each case's rows as soon as it is flown (its launch, or its aborts in abort-time order), from
   // the thread that flew it: a service stores them so that a study cut by a crash keeps them.
   std::function<void(std::size_t case_index, const std::vector<MonteCarloRow>& rows)> on_case;
+  // Where the cases come from, when set (a work queue shared with other processes, as MPI ranks
+  // share one): the next case to fly, nullopt when there is none left; called under a lock, so
+  // from one thread at a time. Unset: the share of `stride` and `offset`.
+  std::function<std::optional<std::size_t>()> next_case;
 };
 
-// Flies the cases k with k % stride == offset (an MPI rank's cyclic share; 1, 0: every case) on
-// `jobs` threads (0: all hardware threads), each case on one thread. A stopped study's rows are
-// those of the cases started, in case order.
+// Flies the cases k with k % stride == offset (1, 0: every case), or those control.next_case
+// hands out, on `jobs` threads (0: all hardware threads), each case on one thread. The rows come
+// in case order; a stopped study's are those of the cases started.
 MonteCarloResult run_montecarlo(const MonteCarloStudy& study, unsigned jobs = 0,
                                 const MonteCarloControl& control = {}, std::size_t stride = 1,
                                 std::size_t offset = 0);

@@ -1,5 +1,7 @@
 #include "cli/mpi_shards.h"
 
+#include "cli/mpi_case_queue.h"
+
 #include <algorithm>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -50,14 +52,25 @@ Gathered gather_text(const std::string& text, int rank, int size) {
 
 std::optional<MergedStudy> run_montecarlo_mpi(const api::MonteCarloStudy& study,
                                               unsigned jobs_per_rank) {
-  int initialised = 0;
+  int initialised = 0, threads = MPI_THREAD_SINGLE;
   MPI_Initialized(&initialised);
-  if (!initialised) MPI_Init(nullptr, nullptr);
+  if (initialised)
+    MPI_Query_thread(&threads);
+  else
+    MPI_Init_thread(nullptr, nullptr, MPI_THREAD_SERIALIZED, &threads);
   int rank = 0, size = 1;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   MPI_Comm_size(MPI_COMM_WORLD, &size);
-  api::MonteCarloResult mine = api::run_montecarlo(
-      study, jobs_per_rank, {}, static_cast<std::size_t>(size), static_cast<std::size_t>(rank));
+  api::MonteCarloResult mine;
+  if (threads >= MPI_THREAD_SERIALIZED) {
+    MpiCaseQueue queue(MPI_COMM_WORLD, study.base.dispersions.cases);
+    api::MonteCarloControl control;
+    control.next_case = [&queue] { return queue.next(); };
+    mine = api::run_montecarlo(study, jobs_per_rank, control);
+  } else {  // an MPI without threads for rank 0's queue: static cyclic shares
+    mine = api::run_montecarlo(study, jobs_per_rank, {}, static_cast<std::size_t>(size),
+                               static_cast<std::size_t>(rank));
+  }
   // This rank's rows as printed, one after another, and each one's length.
   std::string texts;
   nlohmann::json share = {{"cases_done", mine.cases_done}, {"complete", mine.complete}};

@@ -1,8 +1,8 @@
 #pragma once
-// `lass montecarlo --mpi`: the study's cases sharded over the MPI ranks (Open MPI; mpirun, srun).
-// Static cyclic shares: rank r flies the cases k with k % size == r. A case's cost varies little
-// within a study and is unrelated to its index, so cyclic shares balance to within a case or two
-// with no coordinator rank sitting idle and no messages while the cases fly. Each rank then
+// `lass montecarlo --mpi`: the study's cases shared over the MPI ranks (Open MPI; mpirun, srun)
+// through a work queue on rank 0 (cli/mpi_case_queue.h): a rank takes its next cases when it is
+// ready for them, so ranks on cores of different speed (a shared host, mixed nodes) all finish
+// together; static shares would leave the study waiting for the slowest rank. Each rank then
 // formats its own rows' text for the printed document (the largest serial part otherwise) and
 // sends it with the rows' figures (as JSON, whose numbers read back as the same doubles; without
 // the drawn inputs, which rank 0 redraws from the case index); rank 0 merges them in case order,
