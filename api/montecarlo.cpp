@@ -368,15 +368,15 @@ json montecarlo_row_to_json(const MonteCarloStudy& study, const MonteCarloRow& r
 }
 
 MonteCarloRow montecarlo_row_from_json(const MonteCarloStudy& study, const json& j,
-                                       bool with_inputs) {
+                                       const std::vector<double>* inputs) {
   MonteCarloRow r;
   r.case_index = j.at("case").get<std::size_t>();
   if (j.contains("abort_time_s")) r.abort_time_s = j["abort_time_s"].get<double>();
-  if (with_inputs)
+  if (inputs)
+    r.inputs = *inputs;
+  else
     for (const auto& p : study.base.dispersions.parameters)
       r.inputs.push_back(j.at("inputs").at(p.path).get<double>());
-  else
-    r.inputs = case_inputs(study, r.case_index);
   r.success = j.at("success").get<bool>();
   r.status = j.at("status").get<std::string>();
   r.termination_reason = j.at("termination_reason").get<std::string>();

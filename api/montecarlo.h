@@ -98,10 +98,10 @@ MonteCarloResult run_montecarlo(const MonteCarloStudy& study, unsigned jobs = 0,
 // {study, rows, summary, by_abort_time (with abort times)}: what `lass montecarlo` prints.
 nlohmann::json montecarlo_to_json(const MonteCarloStudy& study, const MonteCarloResult& r);
 nlohmann::json montecarlo_row_to_json(const MonteCarloStudy& study, const MonteCarloRow& r);
-// A row without `inputs` (`with_inputs` false) takes its case's draws (case_inputs): they are a
-// function of the seed and the case, so an MPI rank need not send them.
+// With `inputs`, the row's drawn values are those (case_inputs of its case: a function of the
+// seed and the case, so an MPI rank need not send them) and j's `inputs` is not read.
 MonteCarloRow montecarlo_row_from_json(const MonteCarloStudy& study, const nlohmann::json& j,
-                                       bool with_inputs = true);
+                                       const std::vector<double>* inputs = nullptr);
 
 // The printed document, montecarlo_to_json(...).dump(1) byte for byte, with its rows' text
 // spliced in: `row_texts` (one per row of `r`, montecarlo_row_text's) lets rows be formatted where

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -105,12 +106,19 @@ std::optional<MergedStudy> run_montecarlo_mpi(const api::MonteCarloStudy& study,
     const std::string_view text = row_texts.part(r);
     std::size_t at = 0;
     const auto& lengths = part.at("text_lengths");
+    // A case's rows come together (its launch, or its aborts): its draws are made once.
+    std::optional<std::size_t> drawn_case;
+    std::vector<double> drawn;
     for (std::size_t i = 0; i < lengths.size(); ++i) {
       const auto n = lengths[i].get<std::size_t>();
-      flown.push_back(
-          {r == 0 ? std::move(mine.rows[i])
-                  : api::montecarlo_row_from_json(study, part.at("rows")[i], /*with_inputs=*/false),
-           text.substr(at, n)});
+      if (r == 0) {
+        flown.push_back({std::move(mine.rows[i]), text.substr(at, n)});
+      } else {
+        const nlohmann::json& j = part.at("rows")[i];
+        const auto k = j.at("case").get<std::size_t>();
+        if (drawn_case != k) drawn = api::case_inputs(study, k), drawn_case = k;
+        flown.push_back({api::montecarlo_row_from_json(study, j, &drawn), text.substr(at, n)});
+      }
       at += n;
     }
   }

@@ -68,6 +68,10 @@ class Routes {
   void stop_sweeps() { batches_.stop(); }
 
  private:
+  // A route's handler: the member `f` of this Routes.
+  Handler to(Response (Routes::*f)(const Call&)) {
+    return [this, f](const Call& c) { return (this->*f)(c); };
+  }
   Response route(const Request& req, const std::string& client) const;
   void add_meta_routes();
   Response metrics_response() const;  // GET /metrics (meta_routes.cpp)

@@ -39,9 +39,6 @@ Response created(const json& doc, std::int64_t id) {
 }  // namespace
 
 void Routes::add_run_routes() {
-  auto to = [this](Response (Routes::*f)(const Call&)) {
-    return [this, f](const Call& c) { return (this->*f)(c); };
-  };
   router_.add(http::verb::get, "/api/runs", to(&Routes::list_runs));
   router_.add(http::verb::post, "/api/runs", to(&Routes::post_run));
   router_.add(http::verb::get, "/api/runs/{id}", to(&Routes::get_run));

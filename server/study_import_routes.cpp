@@ -95,9 +95,6 @@ bool imported_in_parts(const storage::SweepRecord& rec) {
 }
 
 void Routes::add_study_import_routes() {
-  auto to = [this](Response (Routes::*f)(const Call&)) {
-    return [this, f](const Call& c) { return (this->*f)(c); };
-  };
   router_.add(http::verb::post, "/api/studies/import", to(&Routes::import_study));
   router_.add(http::verb::post, "/api/studies/imports", to(&Routes::begin_import));
   router_.add(http::verb::post, "/api/studies/{id}/rows", to(&Routes::import_rows));

@@ -99,9 +99,6 @@ std::optional<api::MonteCarloStudy> read_study(const json& doc,
 }  // namespace
 
 void Routes::add_study_routes() {
-  auto to = [this](Response (Routes::*f)(const Call&)) {
-    return [this, f](const Call& c) { return (this->*f)(c); };
-  };
   router_.add(http::verb::get, "/api/studies", to(&Routes::list_studies));
   router_.add(http::verb::post, "/api/studies", to(&Routes::post_study));
   add_study_import_routes();  // study_import_routes.cpp

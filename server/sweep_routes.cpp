@@ -10,9 +10,6 @@ namespace lass::server {
 using nlohmann::json;
 
 void Routes::add_sweep_routes() {
-  auto to = [this](Response (Routes::*f)(const Call&)) {
-    return [this, f](const Call& c) { return (this->*f)(c); };
-  };
   router_.add(http::verb::post, "/api/sweeps", to(&Routes::post_sweep));
   router_.add(http::verb::get, "/api/sweeps/{id}", to(&Routes::get_sweep));
   router_.add(http::verb::post, "/api/sweeps/{id}/cancel", to(&Routes::cancel_sweep));

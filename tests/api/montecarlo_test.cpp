@@ -205,7 +205,7 @@ TEST(MonteCarlo, SameDocumentForAnyThreadCountAndAnyShards) {
 
 // The printed text spliced from row texts is dump(1) of the document, byte for byte: rows
 // formatted here or handed in (as MPI ranks format theirs), with and without abort times, and
-// with no rows at all; a row read back without its inputs redraws them.
+// with no rows at all; a row read back with its case's draws given takes them.
 TEST(MonteCarlo, DocumentTextIsTheDocumentsDumpWithRowsFormattedAnywhere) {
   const MonteCarloStudy s = study_from_json(small_study(4), "s");
   MonteCarloResult r = run_montecarlo(s, 2);
@@ -217,7 +217,9 @@ TEST(MonteCarlo, DocumentTextIsTheDocumentsDumpWithRowsFormattedAnywhere) {
   EXPECT_THROW(montecarlo_document_text(s, r, &texts), std::logic_error);
   json without = montecarlo_row_to_json(s, r.rows[3]);
   without.erase("inputs");
-  EXPECT_EQ(montecarlo_row_from_json(s, without, false).inputs, r.rows[3].inputs);
+  const std::vector<double> drawn = case_inputs(s, r.rows[3].case_index);
+  EXPECT_EQ(drawn, r.rows[3].inputs);
+  EXPECT_EQ(montecarlo_row_from_json(s, without, &drawn).inputs, r.rows[3].inputs);
   r.rows.clear();
   r.complete = false;
   EXPECT_EQ(montecarlo_document_text(s, r), montecarlo_to_json(s, r).dump(1));
