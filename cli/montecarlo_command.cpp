@@ -82,6 +82,9 @@ void add_montecarlo_command(CLI::App& app, int& exit_code) {
     } catch (const MpiUnavailable& e) {
       std::cerr << "lass montecarlo: --mpi: " << e.what() << "\n";
       exit_code = kExitBadInput;
+    } catch (const MpiSettingError& e) {
+      std::cerr << "lass montecarlo: --mpi: " << e.what() << "\n";
+      exit_code = kExitBadInput;
     }
   });
 }

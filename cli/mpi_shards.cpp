@@ -3,8 +3,11 @@
 #include "cli/mpi_case_queue.h"
 
 #include <algorithm>
+#include <cstdint>
+#include <cstdlib>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -22,30 +25,58 @@ namespace {
 // Rank 0: every rank's `text` concatenated, with each rank's length and offset.
 struct Gathered {
   std::string all;
-  std::vector<int> lengths, offsets;
+  std::vector<std::uint64_t> lengths, offsets;
   std::string_view part(int r) const {
     const auto i = static_cast<std::size_t>(r);
-    return std::string_view(all).substr(static_cast<std::size_t>(offsets[i]),
-                                        static_cast<std::size_t>(lengths[i]));
+    return std::string_view(all).substr(offsets[i], lengths[i]);
   }
 };
 
-Gathered gather_text(const std::string& text, int rank, int size) {
+// MPI counts are ints: one message carries at most 2^31 - 1 bytes, and a cluster study's printed
+// rows pass that (2,000 cases x 83 abort times print ~0.5 GB; four times that is past 2 GiB). So
+// each rank's text travels in pieces of at most this many bytes (1 GiB; LASS_MPI_MESSAGE_BYTES
+// sets it, for an interconnect that prefers smaller messages, and for the test of the pieces).
+std::uint64_t message_bytes() {
+  constexpr std::uint64_t kDefault = std::uint64_t{1} << 30;
+  constexpr std::uint64_t kMpiCountMax = 2147483647;
+  const char* text = std::getenv("LASS_MPI_MESSAGE_BYTES");
+  if (text == nullptr || *text == '\0') return kDefault;
+  char* end = nullptr;
+  const unsigned long long v = std::strtoull(text, &end, 10);
+  if (*end != '\0' || v == 0 || v > kMpiCountMax)
+    throw MpiSettingError("LASS_MPI_MESSAGE_BYTES: '" + std::string(text) +
+                          "' is not a byte count from 1 to 2147483647");
+  return v;
+}
+
+Gathered gather_text(const std::string& text, int rank, int size, std::uint64_t piece_bytes) {
+  constexpr int kPieceTag = 71;
   Gathered g;
-  const int length = static_cast<int>(text.size());
+  const std::uint64_t length = text.size();
   g.lengths.resize(rank == 0 ? static_cast<std::size_t>(size) : 0);
   g.offsets.resize(g.lengths.size());
-  MPI_Gather(&length, 1, MPI_INT, g.lengths.data(), 1, MPI_INT, 0, MPI_COMM_WORLD);
-  if (rank == 0) {
-    int total = 0;
-    for (std::size_t r = 0; r < g.lengths.size(); ++r) {
-      g.offsets[r] = total;
-      total += g.lengths[r];
-    }
-    g.all.resize(static_cast<std::size_t>(total));
+  MPI_Gather(&length, 1, MPI_UINT64_T, g.lengths.data(), 1, MPI_UINT64_T, 0, MPI_COMM_WORLD);
+  auto piece = [piece_bytes](std::uint64_t left) {
+    return static_cast<int>(std::min(left, piece_bytes));
+  };
+  if (rank != 0) {
+    for (std::uint64_t at = 0; at < length; at += piece_bytes)
+      MPI_Send(text.data() + at, piece(length - at), MPI_CHAR, 0, kPieceTag, MPI_COMM_WORLD);
+    return g;
   }
-  MPI_Gatherv(text.data(), length, MPI_CHAR, g.all.data(), g.lengths.data(), g.offsets.data(),
-              MPI_CHAR, 0, MPI_COMM_WORLD);
+  std::uint64_t total = 0;
+  for (std::size_t r = 0; r < g.lengths.size(); ++r) {
+    g.offsets[r] = total;
+    total += g.lengths[r];
+  }
+  g.all.resize(total);
+  std::copy(text.begin(), text.end(), g.all.begin());
+  for (int r = 1; r < size; ++r) {
+    const auto i = static_cast<std::size_t>(r);
+    for (std::uint64_t at = 0; at < g.lengths[i]; at += piece_bytes)
+      MPI_Recv(g.all.data() + g.offsets[i] + at, piece(g.lengths[i] - at), MPI_CHAR, r, kPieceTag,
+               MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+  }
   return g;
 }
 
@@ -53,6 +84,7 @@ Gathered gather_text(const std::string& text, int rank, int size) {
 
 std::optional<MergedStudy> run_montecarlo_mpi(const api::MonteCarloStudy& study,
                                               unsigned jobs_per_rank) {
+  const std::uint64_t piece_bytes = message_bytes();  // refused before MPI starts
   int initialised = 0, threads = MPI_THREAD_SINGLE;
   MPI_Initialized(&initialised);
   if (initialised)
@@ -87,8 +119,8 @@ std::optional<MergedStudy> run_montecarlo_mpi(const api::MonteCarloStudy& study,
       share["rows"].push_back(std::move(j));
     }
   }
-  const Gathered shares = gather_text(share.dump(), rank, size);
-  const Gathered row_texts = gather_text(texts, rank, size);
+  const Gathered shares = gather_text(share.dump(), rank, size, piece_bytes);
+  const Gathered row_texts = gather_text(texts, rank, size, piece_bytes);
   MPI_Finalize();
   if (rank != 0) return std::nullopt;
 

@@ -21,6 +21,12 @@ struct MpiUnavailable : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// A setting of the MPI run that cannot be used (LASS_MPI_MESSAGE_BYTES), refused before MPI
+// starts.
+struct MpiSettingError : std::invalid_argument {
+  using std::invalid_argument::invalid_argument;
+};
+
 // Every rank's rows in case order, with each row's text for api::montecarlo_document_text.
 struct MergedStudy {
   api::MonteCarloResult result;
@@ -28,7 +34,8 @@ struct MergedStudy {
 };
 
 // Rank 0: every rank's rows, merged; the other ranks: nullopt. Initialises and finalises MPI.
-// Throws MpiUnavailable when this build has no MPI.
+// Throws MpiUnavailable when this build has no MPI, MpiSettingError for a bad
+// LASS_MPI_MESSAGE_BYTES (the largest piece a rank's text is sent in; default 1 GiB).
 std::optional<MergedStudy> run_montecarlo_mpi(const api::MonteCarloStudy& study,
                                               unsigned jobs_per_rank);
 

@@ -56,9 +56,21 @@ TEST(MonteCarloCli, SameBytesForOneTwoThreadsAndThreeMpiRanks) {
   if (status != 0 && slurp(out + ".err").find("built without MPI") != std::string::npos)
     GTEST_SKIP() << "this lass was built without MPI";
   ASSERT_EQ(status, 0) << cmd << "\n" << slurp(out + ".err");
-  std::ifstream in(out);
-  const std::string mpi((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  EXPECT_EQ(mpi, one.out);
+  EXPECT_EQ(slurp(out), one.out);
+
+  // Each rank's text in pieces of 1,000 bytes (the rows of 7 cases print ~20 kB): the same bytes.
+  const std::string pieces = "LASS_MPI_MESSAGE_BYTES=1000 " + cmd;
+  ASSERT_EQ(std::system(pieces.c_str()), 0) << pieces << "\n" << slurp(out + ".err");
+  EXPECT_GT(slurp(out).size(), 3 * 1000u);
+  EXPECT_EQ(slurp(out), one.out);
+
+  // A piece size MPI cannot count is refused before MPI starts, naming the setting.
+  const std::string bad = "LASS_MPI_MESSAGE_BYTES=3000000000 " + std::string(LASS_EXE) +
+                          " montecarlo " + file + " --mpi > " + out + " 2>" + out + ".err";
+  const int bad_status = std::system(bad.c_str());
+  EXPECT_TRUE(WIFEXITED(bad_status) && WEXITSTATUS(bad_status) == 2) << bad;
+  EXPECT_THAT(slurp(out + ".err"),
+              HasSubstr("LASS_MPI_MESSAGE_BYTES: '3000000000' is not a byte count"));
 }
 
 TEST(MonteCarloCli, CaseKIsAScenarioLassRunFliesToItsRow) {
