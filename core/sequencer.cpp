@@ -520,10 +520,15 @@ class Fun {
   }
 
   void record_sample() {
+    const bool observed = on_sample_ && *on_sample_;
+    if (!keep_samples_ && !observed) {  // a sweep's or a study's flight: READO's work unseen
+      last_sample_t_ = s_.t;
+      return;
+    }
     Sample smp = readout_sample(c_, s_);
     last_sample_t_ = smp.t_s;
     if (!keep_samples_) {
-      if (on_sample_ && *on_sample_) (*on_sample_)(smp);
+      (*on_sample_)(smp);
       return;
     }
     auto& kept = s_.result.samples;
@@ -532,7 +537,7 @@ class Fun {
     if (kept.capacity() == 0 && expected >= 1)  // false for NaN too
       kept.reserve(static_cast<std::size_t>(std::min(expected, 4096.0)));
     kept.push_back(std::move(smp));
-    if (on_sample_ && *on_sample_) (*on_sample_)(s_.result.samples.back());
+    if (observed) (*on_sample_)(s_.result.samples.back());
   }
 
   void emit_at(double t_s, const std::string& kind, const std::string& detail) {
