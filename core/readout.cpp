@@ -68,16 +68,25 @@ Eigen::Vector3d site_platform(const FlightContext& c, double t_s) {
   return c.init.tip * inertial_from_geocentric(site, c.sc.earth.rotation_rad_s, t_s);
 }
 
+namespace {
+
+// The great-circle distance between the directions of a and b on the mean sphere.
+double surface_range_nmi(const FlightContext& c, const Eigen::Vector3d& a,
+                         const Eigen::Vector3d& b) {
+  return central_angle(a, b) * c.sc.earth.mean_radius_ft / kFtPerNmi;
+}
+
+}  // namespace
+
 double range_to_site_nmi(const FlightContext& c, const FlightState& s) {
-  const Eigen::Vector3d site = site_platform(c, s.t);
-  return central_angle(site, s.body.position_ft) * c.sc.earth.mean_radius_ft / kFtPerNmi;
+  return surface_range_nmi(c, site_platform(c, s.t), s.body.position_ft);
 }
 
 double range_from_pad_nmi(const FlightContext& c, const FlightState& s) {
   const Eigen::Vector3d pad_f = c.init.tip.transpose() * c.init.r0_p;
   const Eigen::Vector3d pad_now = earth_fixed_to_inertial(c.sc.earth.rotation_rad_s, s.t) * pad_f;
   const Eigen::Vector3d r_f = c.init.tip.transpose() * s.body.position_ft;
-  return central_angle(pad_now, r_f) * c.sc.earth.mean_radius_ft / kFtPerNmi;
+  return surface_range_nmi(c, pad_now, r_f);
 }
 
 Sample readout_sample(const FlightContext& c, const FlightState& s) {
@@ -121,10 +130,11 @@ Sample readout_sample(const FlightContext& c, const FlightState& s) {
   x.tgo_s = s.cmd.t_go_s;
   x.heating_btu_ft2_s = a.heating_btu_ft2_s;
   x.range_from_pad_nmi = range_from_pad_nmi(c, s);
-  x.range_to_site_nmi = range_to_site_nmi(c, s);
-  const DisplayAngles d = display_angles(
-      s.body.position_ft, a.air_velocity_platform_fps, c.init.w_ep, platform_to_body(s.body.euler),
-      site_platform(c, s.t), a.flight_path_angle_rel_rad(), a.beta_rad);
+  const Eigen::Vector3d site = site_platform(c, s.t);  // once: the range and the heading
+  x.range_to_site_nmi = surface_range_nmi(c, site, s.body.position_ft);
+  const DisplayAngles d = display_angles(s.body.position_ft, a.air_velocity_platform_fps,
+                                         c.init.w_ep, platform_to_body(s.body.euler), site,
+                                         a.flight_path_angle_rel_rad(), a.beta_rad);
   x.compass_heading_rad = d.compass_heading_rad;
   x.range_heading_rad = d.range_heading_rad;
   x.bank_rad = d.bank_rad;
