@@ -182,6 +182,7 @@ AeroTables read_aero(JsonReader r) {
     r.raw("large_alpha");
   }
   r.finish();
+  a.bind_lookup_set();
   return a;
 }
 

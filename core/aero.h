@@ -25,6 +25,9 @@ struct AeroInput {
   // Altitude passed through to the output. The caller gives EOM's oblate-earth altitude H_V
   // (5.4.3); the seed's AERO used its own spherical h = |R_P| - K5 (5.5.2) for ATMOS3.
   double altitude_ft = 0;
+  // The coefficient tables' remembered segments (updated; null: none). Any hint gives the same
+  // values; the last minor cycle's rarely searches.
+  Table2D::Hint* table_hint = nullptr;
 };
 
 // The atmosphere at the vehicle, dimensional (5.5.2: p = AN1 * 2116.22, rho = AN3 * 2.376885e-3,
@@ -58,6 +61,11 @@ struct AeroCoefficients {
 AeroCoefficients aero_coefficients(const AeroTables& tables, double alpha_deg, double beta_deg,
                                    double mach, const Eigen::Vector3d& body_rates_rad_s,
                                    double airspeed_fps);
+// The same, the table segments searched from `hint` (updated): any hint gives the same values;
+// the last call's serves best.
+AeroCoefficients aero_coefficients(const AeroTables& tables, double alpha_deg, double beta_deg,
+                                   double mach, const Eigen::Vector3d& body_rates_rad_s,
+                                   double airspeed_fps, Table2D::Hint& hint);
 
 struct AeroOutput {
   double altitude_ft = 0;             // the caller's altitude, passed through

@@ -17,12 +17,13 @@ constexpr double kMinAirspeedForRatesFps = 1.0;
 
 // One coefficient at (alpha, Mach); Mach held at the table's end columns whatever extrapolation
 // the table was built with (COEF's scale factor SF is taken between bracketing Mach entries).
-// The coefficients of one configuration share their break points (api's loader makes them with
-// Table2D::with_values): the point located in the first serves the others, with the same values
-// each table's own lookup gives. Tables on other break points locate their own.
+// Tables sharing their break points (api's loader makes them with Table2D::with_values) take the
+// point located in the first of them. The loader's AeroTables::lookup_set does the same for all
+// eleven at once; this serves tables set by hand.
 class CoefficientLookup {
  public:
-  CoefficientLookup(double alpha_deg, double mach) : alpha_deg_(alpha_deg), mach_(mach) {}
+  CoefficientLookup(double alpha_deg, double mach, Table2D::Hint& hint)
+      : alpha_deg_(alpha_deg), mach_(mach), hint_(hint) {}
   double operator()(const Table2D& t) {
     if (t.values().empty()) return 0.0;                              // coefficient not supplied
     if (t.values().size() == 1) return t(alpha_deg_, mach_, hint_);  // a constant
@@ -36,10 +37,24 @@ class CoefficientLookup {
 
  private:
   double alpha_deg_, mach_;
-  Table2D::Hint hint_;
+  Table2D::Hint& hint_;
   const Table2D* located_ = nullptr;
   Table2D::Point point_;
 };
+
+// The eleven tables at (alpha, Mach), in AeroTables::Coefficient order.
+CoefficientSet::Values table_values(const AeroTables& t, double alpha_deg, double mach,
+                                    Table2D::Hint& hint) {
+  CoefficientSet::Values v;
+  if (t.lookup_set.bound()) {
+    t.lookup_set.lookup(alpha_deg, mach, hint, v);
+    return v;
+  }
+  CoefficientLookup lookup(alpha_deg, mach, hint);
+  const CoefficientSet::Tables tables = t.coefficient_tables();
+  for (std::size_t k = 0; k < v.size(); ++k) v[k] = lookup(*tables[k]);
+  return v;
+}
 
 // Smooth 0 -> 1 over x in [0, 1]: the blend into the large-alpha model, continuous in value and
 // slope at both ends.
@@ -64,15 +79,21 @@ void add_damping(const AeroTables& tables, const Eigen::Vector3d& body_rates_rad
   c.cm += c.cmq * q_hat;
 }
 
-void lookup_derivatives(const AeroTables& tables, CoefficientLookup& lookup, AeroCoefficients& c) {
-  c.cy_beta = lookup(tables.cy_beta);
-  c.cl_beta = lookup(tables.cl_beta);
-  c.cn_beta = lookup(tables.cn_beta);
-  c.clp = lookup(tables.clp);
-  c.clr = lookup(tables.clr);
-  c.cnp = lookup(tables.cnp);
-  c.cnr = lookup(tables.cnr);
-  c.cmq = lookup(tables.cmq);
+// The looked-up derivatives into `c`; returns CX, CZ, Cm as tabulated.
+struct Longitudinal {
+  double cx, cz, cm;
+};
+Longitudinal take_values(const CoefficientSet::Values& v, AeroCoefficients& c) {
+  using A = AeroTables;
+  c.cy_beta = v[A::kCyBeta];
+  c.cl_beta = v[A::kClBeta];
+  c.cn_beta = v[A::kCnBeta];
+  c.clp = v[A::kClp];
+  c.clr = v[A::kClr];
+  c.cnp = v[A::kCnp];
+  c.cnr = v[A::kCnr];
+  c.cmq = v[A::kCmq];
+  return {v[A::kCx], v[A::kCz], v[A::kCm]};
 }
 
 // The envelope rules (docs/models/aerodynamics.md). Tables inside their range, sign-correct at
@@ -81,7 +102,7 @@ void lookup_derivatives(const AeroTables& tables, CoefficientLookup& lookup, Aer
 // blend into the Newtonian / flat-plate model; the longitudinal part scales with cos^2(beta), the
 // crossflow share of q, and the lateral part with sin(beta), bounded.
 AeroCoefficients envelope_coefficients(const AeroTables& t, double alpha_deg, double beta_deg,
-                                       double mach) {
+                                       double mach, Table2D::Hint& hint) {
   AeroCoefficients c;
   const LargeAlpha& L = t.large_alpha;
   double a = alpha_deg, b = beta_deg;
@@ -96,12 +117,11 @@ AeroCoefficients envelope_coefficients(const AeroTables& t, double alpha_deg, do
   const bool linear = t.alpha_rule == AlphaRule::kLinearEnvelope;
   const double at = linear ? std::clamp(a, -start, start) : std::min(mag, start);
   c.lookup_alpha_deg = at;
-  CoefficientLookup lookup(at, mach);
-  double cx = lookup(t.cx), cz = lookup(t.cz), cm = lookup(t.cm);
-  lookup_derivatives(t, lookup, c);
+  auto [cx, cz, cm] = take_values(table_values(t, at, mach, hint), c);
   if (!linear && sign < 0) {
-    CoefficientLookup zero(0.0, mach);
-    const double cz0 = zero(t.cz), cm0 = zero(t.cm);
+    Table2D::Hint zero_hint = hint;  // this cycle's point stays the remembered one
+    const CoefficientSet::Values zero = table_values(t, 0.0, mach, zero_hint);
+    const double cz0 = zero[AeroTables::kCz], cm0 = zero[AeroTables::kCm];
     cz = cz0 - (cz - cz0);
     cm = cm0 - (cm - cm0);
   }
@@ -141,8 +161,16 @@ AeroCoefficients envelope_coefficients(const AeroTables& t, double alpha_deg, do
 AeroCoefficients aero_coefficients(const AeroTables& tables, double alpha_deg, double beta_deg,
                                    double mach, const Eigen::Vector3d& body_rates_rad_s,
                                    double airspeed_fps) {
+  Table2D::Hint fresh;
+  return aero_coefficients(tables, alpha_deg, beta_deg, mach, body_rates_rad_s, airspeed_fps,
+                           fresh);
+}
+
+AeroCoefficients aero_coefficients(const AeroTables& tables, double alpha_deg, double beta_deg,
+                                   double mach, const Eigen::Vector3d& body_rates_rad_s,
+                                   double airspeed_fps, Table2D::Hint& hint) {
   if (is_envelope_rule(tables.alpha_rule)) {
-    AeroCoefficients c = envelope_coefficients(tables, alpha_deg, beta_deg, mach);
+    AeroCoefficients c = envelope_coefficients(tables, alpha_deg, beta_deg, mach, hint);
     add_damping(tables, body_rates_rad_s, airspeed_fps, c);
     return c;
   }
@@ -165,11 +193,10 @@ AeroCoefficients aero_coefficients(const AeroTables& tables, double alpha_deg, d
   // AlphaRule::kLinear (COEF): alpha as is; the loader builds the rows with linear extrapolation,
   // the seed's "linear function of alpha about the trim value" (item 15).
   c.lookup_alpha_deg = a;
-  CoefficientLookup lookup(a, mach);
-  c.cx = lookup(tables.cx);
-  c.cz = lookup(tables.cz);
-  c.cm = lookup(tables.cm);
-  lookup_derivatives(tables, lookup, c);
+  const Longitudinal l = take_values(table_values(tables, a, mach, hint), c);
+  c.cx = l.cx;
+  c.cz = l.cz;
+  c.cm = l.cm;
 
   // Lateral coefficients are linear in beta (items 13, 15): any |beta| extends linearly.
   c.cy = c.cy_beta * beta_deg;

@@ -56,7 +56,7 @@ void environment(const FlightContext& c, const FlightState& s, const RigidBodySt
   en.atmosphere.density_slug_ft3 = a.density_slug_ft3 * c.sc.density_scale;
   en.atmosphere.speed_of_sound_fps = a.speed_of_sound_fps;
   en.atmosphere.density_ratio = en.atmosphere.density_slug_ft3 / kSeaLevelDensitySlugFt3;
-  en.mass = s.cfg->mass.at(s.mass_slug);
+  en.mass = s.cfg->mass.at(s.mass_slug, en.mass_hint);
   AeroInput ai;
   ai.position_platform_ft = x.position_ft;
   ai.velocity_platform_fps = x.velocity_fps;
@@ -65,6 +65,7 @@ void environment(const FlightContext& c, const FlightState& s, const RigidBodySt
   ai.earth_rate_platform_rad_s = c.init.w_ep;
   ai.body_rates_rad_s = x.body_rates_rad_s;
   ai.altitude_ft = en.altitude_ft;
+  ai.table_hint = &en.aero_hint;
   ai.wind_platform_fps = wind_platform_fps(c.sc.wind, en.altitude_ft, x.position_ft, c.pole_unit);
   aero(ai, en.atmosphere, s.cfg->aero, en.mass, en.aero);
   en.euler = x.euler;

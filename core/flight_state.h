@@ -46,6 +46,10 @@ struct Environment {
   EulerAngles euler;
   EulerTrig euler_trig;  // of `euler`: also EOM's Euler rates at this state
   Eigen::Matrix3d body_to_platform = Eigen::Matrix3d::Identity();
+  // The table segments of the last evaluation, where the next one's searches start (any value
+  // gives the same results).
+  Table2D::Hint aero_hint;
+  std::size_t mass_hint = 0;
 };
 
 // The insertion cut-off test of 5.1 (sticky once the velocity is reached within a step).

@@ -23,10 +23,10 @@ struct FatSegment {
   double width = 0;     // WT(K) - WT(K-1)
 };
 
-FatSegment fat_segment(const std::vector<double>& wt, double ewt) {
+FatSegment fat_segment(const std::vector<double>& wt, double ewt, std::size_t& hint) {
   FatSegment g;
   if (wt.size() < 2) return g;
-  g.k = segment_index(wt, ewt) + 1;
+  g.k = segment_index(wt, ewt, hint) + 1;
   g.to_upper = wt[g.k] - ewt;
   g.to_lower = wt[g.k - 1] - ewt;
   g.width = wt[g.k] - wt[g.k - 1];
@@ -62,8 +62,13 @@ MassProperties::MassProperties(std::vector<double> mass_slug, std::vector<double
       ixz_(column(mass_slug, std::move(ixz), "ixz")) {}
 
 MassPoint MassProperties::at(double mass_slug) const {
+  std::size_t fresh = 0;
+  return at(mass_slug, fresh);
+}
+
+MassPoint MassProperties::at(double mass_slug, std::size_t& hint) const {
   MassPoint p;
-  const FatSegment g = fat_segment(xcg_.x(), mass_slug);
+  const FatSegment g = fat_segment(xcg_.x(), mass_slug, hint);
   p.cg_ft = Eigen::Vector3d(fat(xcg_, g), fat(ycg_, g), fat(zcg_, g));
   if (!cg_offset_ft.isZero(0.0)) p.cg_ft += cg_offset_ft;  // none: the table's bits, -0.0 kept
   p.ixx = fat(ixx_, g);

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "core/coefficient_set.h"
 #include "core/table.h"
 
 namespace lass {
@@ -36,6 +37,8 @@ class MassProperties {
   // FAT: the seed's two-point formula on the segment holding `mass_slug`; linear extension of
   // the end segment outside the tabulated range (validation makes the range cover the flight).
   MassPoint at(double mass_slug) const;
+  // The same, the mass segment searched from `hint` (updated; any hint gives the same point).
+  MassPoint at(double mass_slug, std::size_t& hint) const;
   bool empty() const { return xcg_.empty(); }
   double min_mass_slug() const { return xcg_.x().front(); }
   double max_mass_slug() const { return xcg_.x().back(); }
@@ -95,6 +98,27 @@ struct AeroTables {
   // Multipliers of the axial and normal force coefficients (1 in the data set; a Monte Carlo
   // study disperses them).
   double axial_force_scale = 1.0, normal_force_scale = 1.0;
+  // The eleven tables in CoefficientSet order (the Coefficient indices below).
+  enum Coefficient : std::size_t {
+    kCx,
+    kCz,
+    kCm,
+    kCyBeta,
+    kClBeta,
+    kCnBeta,
+    kClp,
+    kClr,
+    kCnp,
+    kCnr,
+    kCmq
+  };
+  CoefficientSet::Tables coefficient_tables() const {
+    return {&cx, &cz, &cm, &cy_beta, &cl_beta, &cn_beta, &clp, &clr, &cnp, &cnr, &cmq};
+  }
+  // The tables above looked up together, bound by the loader once they are set (unbound: AERO
+  // looks each table up alone, with the same values).
+  CoefficientSet lookup_set;
+  void bind_lookup_set() { lookup_set = CoefficientSet::bind(coefficient_tables()); }
 };
 
 // Aerosurface authority (elevons with body flap, elevons differentially, rudder): the largest
