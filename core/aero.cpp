@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "core/constants.h"
+#include "core/small_angle_trig.h"
 
 namespace lass {
 namespace {
@@ -74,7 +75,7 @@ void aero(const AeroInput& in, const AtmosphereSample& atmosphere, const AeroTab
   o.air_velocity_body_fps = in.body_from_platform * va;
   const Eigen::Vector3d& vb = o.air_velocity_body_fps;
   o.airspeed_fps = vb.norm();
-  o.alpha_rad = std::atan2(vb.z(), vb.x());
+  o.alpha_rad = small_angle_atan2(vb.z(), vb.x());
   // 5.5.2 gives tan(beta) = V_AB2 cos(alpha) / V_AB1 = V_AB2 / sqrt(V_AB1^2 + V_AB3^2) for
   // |alpha| < 90 deg, i.e. beta = asin(V_AB2 / V_AB4). The seed's form divides by zero at
   // alpha = +-90 deg and, with a principal-value arctangent, flips sign for V_AB1 < 0; the atan2
@@ -83,7 +84,8 @@ void aero(const AeroInput& in, const AtmosphereSample& atmosphere, const AeroTab
       o.airspeed_fps < kBetaMinAirspeedFps && std::abs(vb.y()) < kBetaMinSideVelocityFps;
   // sqrt(x^2 + z^2) for hypot: air speeds are far from overflow and underflow, and sqrt is one
   // instruction where hypot is a libm call (the two can differ in the last bit).
-  o.beta_rad = no_sideslip ? 0.0 : std::atan2(vb.y(), std::sqrt(vb.x() * vb.x() + vb.z() * vb.z()));
+  o.beta_rad =
+      no_sideslip ? 0.0 : small_angle_atan2(vb.y(), std::sqrt(vb.x() * vb.x() + vb.z() * vb.z()));
 
   o.mach = atmosphere.speed_of_sound_fps > 0 ? o.airspeed_fps / atmosphere.speed_of_sound_fps : 0.0;
   o.q_psf = 0.5 * atmosphere.density_slug_ft3 * o.airspeed_fps * o.airspeed_fps;

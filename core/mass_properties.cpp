@@ -35,8 +35,9 @@ FatSegment fat_segment(const std::vector<double>& wt, double ewt, std::size_t& h
 
 double fat(const Table1D& table, const FatSegment& g) {
   const std::vector<double>& x = table.y();
-  if (x.empty()) return 0.0;  // default-constructed MassProperties: no data
-  if (x.size() == 1) return x[0];
+  // Under two break points (every column has the mass column's length): one value or none, a
+  // default-constructed MassProperties.
+  if (g.k == 0) return x.empty() ? 0.0 : x[0];
   return (x[g.k - 1] * g.to_upper - x[g.k] * g.to_lower) / g.width;
 }
 
