@@ -91,9 +91,9 @@ void aero(const AeroInput& in, const AtmosphereSample& atmosphere, const AeroTab
   o.q_psf = 0.5 * atmosphere.density_slug_ft3 * o.airspeed_fps * o.airspeed_fps;
 
   Table2D::Hint fresh;
-  o.coefficients = aero_coefficients(tables, o.alpha_rad * kRadToDeg, o.beta_rad * kRadToDeg,
-                                     o.mach, in.body_rates_rad_s, o.airspeed_fps,
-                                     in.table_hint ? *in.table_hint : fresh);
+  aero_coefficients(tables, o.alpha_rad * kRadToDeg, o.beta_rad * kRadToDeg, o.mach,
+                    in.body_rates_rad_s, o.airspeed_fps, in.table_hint ? *in.table_hint : fresh,
+                    o.coefficients);
   // The data set's multipliers (1: the tables as written; x * 1.0 == x), a dispersion's knobs.
   o.coefficients.cx *= tables.axial_force_scale;
   o.coefficients.cz *= tables.normal_force_scale;

@@ -61,11 +61,11 @@ struct AeroCoefficients {
 AeroCoefficients aero_coefficients(const AeroTables& tables, double alpha_deg, double beta_deg,
                                    double mach, const Eigen::Vector3d& body_rates_rad_s,
                                    double airspeed_fps);
-// The same, the table segments searched from `hint` (updated): any hint gives the same values;
-// the last call's serves best.
-AeroCoefficients aero_coefficients(const AeroTables& tables, double alpha_deg, double beta_deg,
-                                   double mach, const Eigen::Vector3d& body_rates_rad_s,
-                                   double airspeed_fps, Table2D::Hint& hint);
+// The same, written into `c` (every member), the table segments searched from `hint` (updated):
+// any hint gives the same values; the last call's serves best.
+void aero_coefficients(const AeroTables& tables, double alpha_deg, double beta_deg, double mach,
+                       const Eigen::Vector3d& body_rates_rad_s, double airspeed_fps,
+                       Table2D::Hint& hint, AeroCoefficients& c);
 
 struct AeroOutput {
   double altitude_ft = 0;             // the caller's altitude, passed through

@@ -101,9 +101,8 @@ Longitudinal take_values(const CoefficientSet::Values& v, AeroCoefficients& c) {
 // even; COEF's linear rows are so already); beyond LargeAlpha::blend_start_deg the held values
 // blend into the Newtonian / flat-plate model; the longitudinal part scales with cos^2(beta), the
 // crossflow share of q, and the lateral part with sin(beta), bounded.
-AeroCoefficients envelope_coefficients(const AeroTables& t, double alpha_deg, double beta_deg,
-                                       double mach, Table2D::Hint& hint) {
-  AeroCoefficients c;
+void envelope_coefficients(const AeroTables& t, double alpha_deg, double beta_deg, double mach,
+                           Table2D::Hint& hint, AeroCoefficients& c) {
   const LargeAlpha& L = t.large_alpha;
   double a = alpha_deg, b = beta_deg;
   if (std::abs(b) > 90.0) {  // the same air direction, |beta| <= 90
@@ -153,7 +152,6 @@ AeroCoefficients envelope_coefficients(const AeroTables& t, double alpha_deg, do
   c.cy = c.cy_beta * sb_deg;
   c.cl = c.cl_beta * sb_deg;
   c.cn = c.cn_beta * sb_deg;
-  return c;
 }
 
 }  // namespace
@@ -161,20 +159,21 @@ AeroCoefficients envelope_coefficients(const AeroTables& t, double alpha_deg, do
 AeroCoefficients aero_coefficients(const AeroTables& tables, double alpha_deg, double beta_deg,
                                    double mach, const Eigen::Vector3d& body_rates_rad_s,
                                    double airspeed_fps) {
+  AeroCoefficients c;
   Table2D::Hint fresh;
-  return aero_coefficients(tables, alpha_deg, beta_deg, mach, body_rates_rad_s, airspeed_fps,
-                           fresh);
+  aero_coefficients(tables, alpha_deg, beta_deg, mach, body_rates_rad_s, airspeed_fps, fresh, c);
+  return c;
 }
 
-AeroCoefficients aero_coefficients(const AeroTables& tables, double alpha_deg, double beta_deg,
-                                   double mach, const Eigen::Vector3d& body_rates_rad_s,
-                                   double airspeed_fps, Table2D::Hint& hint) {
+void aero_coefficients(const AeroTables& tables, double alpha_deg, double beta_deg, double mach,
+                       const Eigen::Vector3d& body_rates_rad_s, double airspeed_fps,
+                       Table2D::Hint& hint, AeroCoefficients& c) {
+  c = AeroCoefficients();
   if (is_envelope_rule(tables.alpha_rule)) {
-    AeroCoefficients c = envelope_coefficients(tables, alpha_deg, beta_deg, mach, hint);
+    envelope_coefficients(tables, alpha_deg, beta_deg, mach, hint, c);
     add_damping(tables, body_rates_rad_s, airspeed_fps, c);
-    return c;
+    return;
   }
-  AeroCoefficients c;
   double a = alpha_deg;
   if (tables.alpha_rule == AlphaRule::kSeedSpacecraft) {
     // The seed's COEFO, 4.0 item 12, kept selectable (no longer the built-in data's rule):
@@ -186,7 +185,7 @@ AeroCoefficients aero_coefficients(const AeroTables& tables, double alpha_deg, d
     c.extended = a > kSpacecraftTableLimitDeg;
     if (a > kSpacecraftZeroAboveDeg) {
       c.lookup_alpha_deg = a;
-      return c;
+      return;
     }
     a = std::min(a, kSpacecraftTableLimitDeg);
   }
@@ -203,7 +202,6 @@ AeroCoefficients aero_coefficients(const AeroTables& tables, double alpha_deg, d
   c.cl = c.cl_beta * beta_deg;
   c.cn = c.cn_beta * beta_deg;
   add_damping(tables, body_rates_rad_s, airspeed_fps, c);
-  return c;
 }
 
 }  // namespace lass

@@ -43,9 +43,11 @@ void expect_bound_matches_unbound(const AeroTables& bound) {
   Table2D::Hint hint;
   for (double mach : {-1.0, 0.0, 0.3, 0.95, 1.2, 2.5, 7.0, 40.0})
     for (double alpha = -200; alpha <= 200; alpha += 2.3)
-      for (double beta : {-120.0, -3.0, 0.0, 1.5, 95.0})
-        expect_same(aero_coefficients(bound, alpha, beta, mach, rates, 900, hint),
-                    aero_coefficients(alone, alpha, beta, mach, rates, 900), alpha, mach);
+      for (double beta : {-120.0, -3.0, 0.0, 1.5, 95.0}) {
+        AeroCoefficients c;
+        aero_coefficients(bound, alpha, beta, mach, rates, 900, hint, c);
+        expect_same(c, aero_coefficients(alone, alpha, beta, mach, rates, 900), alpha, mach);
+      }
 }
 
 TEST(CoefficientSet, BuiltInTablesGiveTheTablesOwnValues) {
