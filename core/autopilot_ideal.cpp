@@ -250,9 +250,13 @@ void IdealAutopilot::step(const Configuration& config, const AutopilotInput& in,
                     in.mass.cg_ft, moment, out);
     return;
   }
+  const GimbalAngles* start = gimbal_start_ ? &*gimbal_start_ : nullptr;
+  const bool grouped = in.engine_groups && in.engine_groups->count == config.engines.count();
   const GimbalSolution g =
-      solve_gimbals(config.engines, in.thrust_per_engine_lbf, in.mass.cg_ft, moment, p_.gimbal,
-                    gimbal_start_ ? &*gimbal_start_ : nullptr);
+      grouped ? solve_gimbals(config.engines, *in.engine_groups, in.engine_thrust_lbf,
+                              in.mass.cg_ft, moment, p_.gimbal, start)
+              : solve_gimbals(config.engines, in.thrust_per_engine_lbf, in.mass.cg_ft, moment,
+                              p_.gimbal, start);
   gimbal_start_ = g.common();
   out.too_many_engines = g.too_many_engines;
   out.pitch_gimbal_rad = g.pitch_rad;

@@ -25,9 +25,13 @@ struct AutopilotInput {
   Eigen::Vector3d body_rates_rad_s = Eigen::Vector3d::Zero();  // p, q, r from EOM
   MassPoint mass;                                 // CG and inertias at the current mass (FAT)
   std::span<const double> thrust_per_engine_lbf;  // T_i from EOM, engines.count() entries
-  bool engines_on = false;                        // I_ES
-  bool separated = false;                         // I_SEP
-  double pressure_psf = 0;                        // ambient pressure P (ATMOS3)
+  // Optional: the configuration's engine_groups (core/gimbal.h) with thrust_per_engine_lbf[i] ==
+  // engine_thrust_lbf * P_E(i): the gimbal model then takes the groups' sums.
+  const EngineGroups* engine_groups = nullptr;
+  double engine_thrust_lbf = 0;  // ATENG * EPT, one running engine of factor 1
+  bool engines_on = false;       // I_ES
+  bool separated = false;        // I_SEP
+  double pressure_psf = 0;       // ambient pressure P (ATMOS3)
   // For the aerosurface trim: the static aerodynamic moment about the CG (AERO's M_AB without
   // the damping terms), body, ft*lbf, and the dynamic pressure and Mach it was formed at.
   Eigen::Vector3d aero_moment_ftlbf = Eigen::Vector3d::Zero();

@@ -77,6 +77,7 @@ ThrustSum unlimited_thrust(const FlightState& s, const Environment& en) {
   cmd.yaw_gimbal_rad = s.ap.yaw_gimbals();
   cmd.throttle = 1.0;
   cmd.engine_factor = engine_factors(s);
+  cmd.groups = &s.engine_groups;
   return total_thrust(s.cfg->engines, en.atmosphere.pressure_psf, en.mass.cg_ft, cmd);
 }
 

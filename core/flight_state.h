@@ -74,6 +74,8 @@ struct FlightState {
   // that every engine runs and the thrust sums take no factors (bit-identical to the seed's).
   bool engine_out = false;
   std::array<double, kMaxEngines> engine_factor{};
+  // engine_groups(cfg->engines, engine_factors(*this)): formed when cfg or the factors change.
+  EngineGroups engine_groups;
   double unlimited_thrust_accel_fps2 = 0;
   double thrust_accel_fps2 = 0;
   double accel_g = 0;

@@ -3,6 +3,7 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <cstddef>
 
@@ -33,21 +34,12 @@ double solve_sin_cos(double a, double b, double c, bool& unreachable) {
   return std::asin(s) - std::atan2(b, a);
 }
 
-// Per-engine geometry relative to the CG.
-// Filled for the engines present only (no initializers: this runs every minor cycle).
-struct Arm {
-  double t;  // thrust T_i
-  double d;  // X_CG - x_i: the lever arm behind the CG ("X_cg" of 5.7.3.4)
-  double y;  // y_i - Y_CG
-  double z;  // z_i - Z_CG
-  int s;     // roll sign
-};
-
 // Thrust-weighted lever arms of each roll-sign group g = s + 1 (s = -1, 0, +1): the moment
 // equations depend on the engines only through these sums.
 struct GroupSums {
   std::array<double, 3> ty{}, tz{}, td{};  // sum T y', sum T z', sum T d per group
   double sum_d = 0, sum_z = 0;             // over all engines
+  double total = 0;                        // sum T
 };
 
 // Newton's method on the three moment equations of the header (the pitch of group g is
@@ -108,53 +100,14 @@ int roll_sign(const Eigen::Vector3d& engine_position_ft) {
   return y > kOnPlaneFt ? 1 : (y < -kOnPlaneFt ? -1 : 0);
 }
 
-GimbalSolution solve_gimbals(const EngineSet& engines, std::span<const double> thrust_lbf,
-                             const Eigen::Vector3d& cg_ft, const Eigen::Vector3d& moment_ftlbf,
-                             const GimbalOptions& options, const GimbalAngles* start) {
-  GimbalSolution out;
-  const int n = engines.count();
-  if (n > kMaxEngines) {
-    out.too_many_engines = true;
-    return out;
-  }
-  out.count = n;
-  std::array<Arm, kMaxEngines> arm;
-  double total = 0, sum_d = 0, sum_z = 0;
-  // The roll-sign groups' sums, accumulated without indexing by the sign (which would chain
-  // every engine's additions through memory): over all engines, weighted by s, and by |s|.
-  double ty = 0, tz = 0, ty_s = 0, tz_s = 0, td_s = 0, ty_a = 0, tz_a = 0, td_a = 0;
-  for (int i = 0; i < n; ++i) {
-    const Eigen::Vector3d& p = engines.positions_ft[static_cast<std::size_t>(i)];
-    Arm& a = arm[static_cast<std::size_t>(i)];
-    a.t = thrust_of(thrust_lbf, static_cast<std::size_t>(i));
-    a.d = cg_ft.x() - p.x();
-    a.y = p.y() - cg_ft.y();
-    a.z = p.z() - cg_ft.z();
-    a.s = roll_sign(p);
-    const double s = a.s, abs_s = s * s;
-    const double t_d = a.t * a.d, t_y = a.t * a.y, t_z = a.t * a.z;
-    total += a.t;
-    sum_d += t_d;
-    sum_z += t_z;
-    ty += t_y;
-    tz += t_z;
-    ty_s += s * t_y;
-    tz_s += s * t_z;
-    td_s += s * t_d;
-    ty_a += abs_s * t_y;
-    tz_a += abs_s * t_z;
-    td_a += abs_s * t_d;
-  }
-  GroupSums g;  // group g = s + 1: s = +1 takes (|s| + s) / 2, s = -1 (|s| - s) / 2, s = 0 the rest
-  g.ty = {(ty_a - ty_s) / 2, ty - ty_a, (ty_a + ty_s) / 2};
-  g.tz = {(tz_a - tz_s) / 2, tz - tz_a, (tz_a + tz_s) / 2};
-  g.td = {(td_a - td_s) / 2, sum_d - td_a, (td_a + td_s) / 2};
-  if (!(total > 0)) return out;
+namespace {
 
+// The common angles bP, bY, bR for the moment m: Newton from `start` when asked for and it
+// converges, else the sweeps of 5.7.3.4.1-5.7.3.4.3.
+void solve_common(const GroupSums& g, const Eigen::Vector3d& moment_ftlbf,
+                  const GimbalOptions& options, const GimbalAngles* start, GimbalSolution& out) {
   double bp = 0, by = 0, br = 0;
   if (start && options.iterations > 1 && options.yaw_factor == 1.0) {
-    g.sum_d = sum_d;
-    g.sum_z = sum_z;
     bp = start->pitch_rad;
     by = start->yaw_rad;
     br = start->roll_rad;
@@ -167,16 +120,11 @@ GimbalSolution solve_gimbals(const EngineSet& engines, std::span<const double> t
     if (out.newton_iterations == 0) bp = by = br = 0;
   }
   const double mx = moment_ftlbf.x(), my = moment_ftlbf.y(), mz = moment_ftlbf.z();
-  // The roll sums of 5.7.3.4.3 below do not depend on the angles: formed once, not per sweep.
-  // Y1 = sum_{s != 0} T y', Y0 = sum_{s = 0} T y', Ys = sum T s y' (see the roll step).
-  double y1 = 0, y0 = 0, ys = 0;
-  for (int i = 0; i < n && out.newton_iterations == 0; ++i) {
-    const Arm& e = arm[static_cast<std::size_t>(i)];
-    (e.s != 0 ? y1 : y0) += e.t * e.y;
-    ys += e.t * e.s * e.y;
-  }
-  double cy = std::cos(by);  // cos bY of the latest yaw angle, carried from sweep to sweep
+  // The roll sums of 5.7.3.4.3 (see the roll step): Y1 = sum_{s != 0} T y',
+  // Y0 = sum_{s = 0} T y', Ys = sum T s y'.
+  const double y1 = g.ty[0] + g.ty[2], y0 = g.ty[1], ys = g.ty[2] - g.ty[0];
   const int sweeps = out.newton_iterations > 0 ? 0 : std::max(1, options.iterations);
+  double cy = sweeps > 0 ? std::cos(by) : 1.0;  // cos bY of the latest yaw, sweep to sweep
   for (int k = 0; k < sweeps; ++k) {
     out.moment_unreachable = {};
     const double bp_old = bp, by_old = by, br_old = br;
@@ -185,64 +133,160 @@ GimbalSolution solve_gimbals(const EngineSet& engines, std::span<const double> t
     // d cos(s bR)); with bR = 0 these are the seed's A = sum T_i (Z_i - Z_cg), B = sum T_i X_cg.
     // Writing A cos x - B sin x = -(B sin x - A cos x) gives bP = atan2(A, B) - asin(M_Y / R),
     // the seed's asin(A / R) - asin(M_Y / R) (atan2 keeps the quadrant when B < 0).
-    // s_i is -1, 0 or +1: cos(s bR) = cos bR (1 for s = 0), sin(s bR) = s sin bR, so the trig
-    // is evaluated once per sweep rather than once per engine (this runs 5 times a second).
+    // s is -1, 0 or +1: cos(s bR) = cos bR (1 for s = 0), sin(s bR) = s sin bR, so A and B
+    // follow from the groups' sums.
     const double cr = std::cos(br), sr = std::sin(br);
-    double a = 0, b = 0;
-    for (int i = 0; i < n; ++i) {
-      const Arm& e = arm[static_cast<std::size_t>(i)];
-      const double c = e.s != 0 ? cr : 1.0, s = e.s * sr;
-      a += e.t * (e.z * c - e.d * s);
-      b += e.t * (e.z * s + e.d * c);
-    }
+    const double a = (g.tz[0] + g.tz[2]) * cr + (g.td[0] - g.td[2]) * sr + g.tz[1];
+    const double b = (g.td[0] + g.td[2]) * cr + (g.tz[2] - g.tz[0]) * sr + g.td[1];
     bp = solve_sin_cos(b, -a, -my / cy, out.moment_unreachable[1]);
 
     // 5.7.3.4.2 yaw: M_Z = -[sum T d] sin bY - [sum T y' cos bPT] cos bY. The OCR prints
     // sum M_Z = F_TX (Y_i - Y_cg) + F_TY X_cg, the negative of r x F for these force signs
     // (its bY is positive for a nose-left force); the consistent form is solved here.
     const double cp = std::cos(bp), sp = std::sin(bp);
-    const double cos_pt[3] = {std::cos(bp - br), cp, std::cos(bp + br)};  // s = -1, 0, 1
-    double ay = 0;
-    for (int i = 0; i < n; ++i) {
-      const Arm& e = arm[static_cast<std::size_t>(i)];
-      ay += e.t * e.y * cos_pt[static_cast<int>(e.s) + 1];
-    }
-    by = options.yaw_factor * solve_sin_cos(sum_d, ay, -mz, out.moment_unreachable[2]);
+    const double ay = g.ty[0] * std::cos(bp - br) + g.ty[1] * cp + g.ty[2] * std::cos(bp + br);
+    by = options.yaw_factor * solve_sin_cos(g.sum_d, ay, -mz, out.moment_unreachable[2]);
 
     // 5.7.3.4.3 / 5.7.3.4.4 roll by differential pitch: M_X = -cos bY sum T y' sin(bP + s bR)
     // - sin bY sum T z' (the second term is M_XFY, the roll from the yaw gimbal). Expanded,
-    // sum T y' sin(bP + s bR) = sin bP (cos bR Y1 + Y0) + cos bP sin bR Ys with
-    // Y1 = sum_{s != 0} T y', Y0 = sum_{s = 0} T y', Ys = sum T s y' (= sum T |y'| for
+    // sum T y' sin(bP + s bR) = sin bP (cos bR Y1 + Y0) + cos bP sin bR Ys (Ys = sum T |y'| for
     // Y_CG = 0, the seed's denominator F_Ti |Y_i - Y_cg|).
     cy = std::cos(by);
     const double sy = std::sin(by);
-    const double target = -(mx + sy * sum_z) / cy - sp * y0;
+    const double target = -(mx + sy * g.sum_z) / cy - sp * y0;
     br = solve_sin_cos(cp * ys, sp * y1, target, out.moment_unreachable[0]);
     const double change =
         std::max({std::abs(bp - bp_old), std::abs(by - by_old), std::abs(br - br_old)});
     if (change <= options.tolerance_rad) break;
   }
-
   out.pitch_common_rad = bp;
   out.yaw_common_rad = by;
   out.roll_differential_rad = br;
+}
+
+// Each engine's angles within the gimbal limit: bP + s bR for its group (three values), bY.
+// present: bit g set when some engine is in group g.
+void limit_per_engine(const EngineSet& engines, const signed char* group, unsigned present,
+                      GimbalSolution& out) {
   const double lim = engines.gimbal_limit_rad;
   const bool limited = lim > 0;
-  double yaw = by;
-  if (limited && std::abs(yaw) > lim) {
-    yaw = std::copysign(lim, yaw);
-    out.yaw_saturated = true;
-  }
-  for (int i = 0; i < n; ++i) {
+  const auto limit = [&](double x, bool& saturated) {
+    saturated = limited && std::abs(x) > lim;
+    return saturated ? std::copysign(lim, x) : x;
+  };
+  const double bp = out.pitch_common_rad, br = out.roll_differential_rad;
+  std::array<bool, 3> saturated;
+  const std::array<double, 3> pitch = {limit(bp - br, saturated[0]), limit(bp, saturated[1]),
+                                       limit(bp + br, saturated[2])};
+  const double yaw = limit(out.yaw_common_rad, out.yaw_saturated);
+  for (int i = 0; i < out.count; ++i) {
     const std::size_t u = static_cast<std::size_t>(i);
-    double pitch = bp + arm[u].s * br;
-    if (limited && std::abs(pitch) > lim) {
-      pitch = std::copysign(lim, pitch);
-      out.pitch_saturated = true;
-    }
-    out.pitch_rad[u] = pitch;
+    out.pitch_rad[u] = pitch[static_cast<std::size_t>(group[u])];
     out.yaw_rad[u] = yaw;
   }
+  for (unsigned k = 0; k < 3; ++k)
+    if ((present >> k & 1u) && saturated[k]) out.pitch_saturated = true;
+}
+
+}  // namespace
+
+EngineGroups engine_groups(const EngineSet& engines, std::span<const double> engine_factor) {
+  EngineGroups g;
+  const int n = engines.count();
+  if (n > kMaxEngines) return g;
+  g.count = n;
+  for (int i = 0; i < n; ++i) {
+    const std::size_t u = static_cast<std::size_t>(i);
+    const Eigen::Vector3d& p = engines.positions_ft[u];
+    const double f = u < engine_factor.size() ? engine_factor[u] : 1.0;
+    const int k = roll_sign(p) + 1;
+    g.group[u] = static_cast<signed char>(k);
+    g.present |= 1u << k;
+    g.weight[static_cast<std::size_t>(k)] += f;
+    g.weighted_position_ft[static_cast<std::size_t>(k)] += f * p;
+    g.running += f;
+  }
+  return g;
+}
+
+GimbalSolution solve_gimbals(const EngineSet& engines, std::span<const double> thrust_lbf,
+                             const Eigen::Vector3d& cg_ft, const Eigen::Vector3d& moment_ftlbf,
+                             const GimbalOptions& options, const GimbalAngles* start) {
+  GimbalSolution out;
+  const int n = engines.count();
+  if (n > kMaxEngines) {
+    out.too_many_engines = true;
+    return out;
+  }
+  out.count = n;
+  std::array<signed char, kMaxEngines> group;
+  unsigned present = 0;  // bit g: some engine is in group g
+  double total = 0, sum_d = 0, sum_z = 0;
+  // The roll-sign groups' sums, accumulated without indexing by the sign (which would chain
+  // every engine's additions through memory): over all engines, weighted by s, and by |s|.
+  double ty = 0, tz = 0, ty_s = 0, tz_s = 0, td_s = 0, ty_a = 0, tz_a = 0, td_a = 0;
+  for (int i = 0; i < n; ++i) {
+    const std::size_t u = static_cast<std::size_t>(i);
+    const Eigen::Vector3d& p = engines.positions_ft[u];
+    const double t = thrust_of(thrust_lbf, u);
+    const int sign = roll_sign(p);
+    group[u] = static_cast<signed char>(sign + 1);
+    present |= 1u << (sign + 1);
+    const double s = sign, abs_s = s * s;
+    const double t_d = t * (cg_ft.x() - p.x()), t_y = t * (p.y() - cg_ft.y()),
+                 t_z = t * (p.z() - cg_ft.z());
+    total += t;
+    sum_d += t_d;
+    sum_z += t_z;
+    ty += t_y;
+    tz += t_z;
+    ty_s += s * t_y;
+    tz_s += s * t_z;
+    td_s += s * t_d;
+    ty_a += abs_s * t_y;
+    tz_a += abs_s * t_z;
+    td_a += abs_s * t_d;
+  }
+  if (!(total > 0)) return out;
+  GroupSums g;  // group g = s + 1: s = +1 takes (|s| + s) / 2, s = -1 (|s| - s) / 2, s = 0 the rest
+  g.ty = {(ty_a - ty_s) / 2, ty - ty_a, (ty_a + ty_s) / 2};
+  g.tz = {(tz_a - tz_s) / 2, tz - tz_a, (tz_a + tz_s) / 2};
+  g.td = {(td_a - td_s) / 2, sum_d - td_a, (td_a + td_s) / 2};
+  g.sum_d = sum_d;
+  g.sum_z = sum_z;
+  g.total = total;
+  solve_common(g, moment_ftlbf, options, start, out);
+  limit_per_engine(engines, group.data(), present, out);
+  return out;
+}
+
+GimbalSolution solve_gimbals(const EngineSet& engines, const EngineGroups& groups,
+                             double thrust_lbf, const Eigen::Vector3d& cg_ft,
+                             const Eigen::Vector3d& moment_ftlbf, const GimbalOptions& options,
+                             const GimbalAngles* start) {
+  GimbalSolution out;
+  const int n = engines.count();
+  if (n > kMaxEngines) {
+    out.too_many_engines = true;
+    return out;
+  }
+  assert(groups.count == n);
+  out.count = n;
+  // sum T_i (L_i - CG) over a group = T (sum P_E L_i - CG sum P_E).
+  GroupSums g;
+  for (std::size_t k = 0; k < 3; ++k) {
+    const Eigen::Vector3d arm =
+        thrust_lbf * (groups.weighted_position_ft[k] - groups.weight[k] * cg_ft);
+    g.td[k] = -arm.x();  // d = X_CG - x
+    g.ty[k] = arm.y();
+    g.tz[k] = arm.z();
+  }
+  g.total = thrust_lbf * groups.running;
+  if (!(g.total > 0)) return out;
+  g.sum_d = g.td[0] + g.td[1] + g.td[2];
+  g.sum_z = g.tz[0] + g.tz[1] + g.tz[2];
+  solve_common(g, moment_ftlbf, options, start, out);
+  limit_per_engine(engines, groups.group.data(), groups.present, out);
   return out;
 }
 

@@ -31,6 +31,23 @@ inline constexpr int kMaxEngines = 12;
 // differential). For the built-in booster ring this is the seed's list + - + + - - + + - - + -.
 int roll_sign(const Eigen::Vector3d& engine_position_ft);
 
+// The engines by roll-sign group (g = roll_sign + 1: 0 left, 1 on the plane, 2 right) with the
+// running engines' thrust factors P_E(i) (5.7.3.1): the sums the gimbal model and the thrust
+// moments take when every engine gives the same thrust times its factor. They change only with
+// the configuration or an engine failure, so the sequencer forms them then, not every pass.
+struct EngineGroups {
+  int count = 0;                                 // engines; 0 when above kMaxEngines (unused)
+  std::array<signed char, kMaxEngines> group{};  // g of each engine
+  unsigned present = 0;                          // bit g set: some engine is in group g
+  std::array<double, 3> weight{};                // sum of P_E(i) over the group
+  std::array<Eigen::Vector3d, 3> weighted_position_ft{
+      Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};  // sum P_E L_i
+  double running = 0;  // sum of P_E(i) over all engines, in engine order
+};
+
+// engine_factor: P_E(i), count() entries, or empty (all 1).
+EngineGroups engine_groups(const EngineSet& engines, std::span<const double> engine_factor = {});
+
 struct GimbalOptions {
   // Most sweeps of the pitch -> yaw -> roll sequence. 1 is the seed's single pass (pitch
   // ignoring cos bY and the roll differential, yaw with the pitch just found, roll with both);
@@ -94,6 +111,14 @@ int lone_running_engine(std::span<const double> thrust_lbf);
 GimbalSolution solve_gimbals(const EngineSet& engines, std::span<const double> thrust_lbf,
                              const Eigen::Vector3d& cg_ft, const Eigen::Vector3d& moment_ftlbf,
                              const GimbalOptions& options = {},
+                             const GimbalAngles* start = nullptr);
+
+// The same for engines that each give thrust_lbf times their factor in `groups` (formed from
+// `engines` by engine_groups): the thrust-weighted lever arms from the groups' sums, no
+// per-engine pass. Precondition: groups.count == engines.count() (asserted in debug).
+GimbalSolution solve_gimbals(const EngineSet& engines, const EngineGroups& groups,
+                             double thrust_lbf, const Eigen::Vector3d& cg_ft,
+                             const Eigen::Vector3d& moment_ftlbf, const GimbalOptions& options = {},
                              const GimbalAngles* start = nullptr);
 
 // The common gimbal angles that point the cluster's resultant thrust line through the CG (zero

@@ -2,11 +2,13 @@
 #include "core/propulsion.h"
 
 #include <Eigen/Geometry>
+#include <array>
 #include <cassert>
 #include <cmath>
 #include <cstddef>
 
 #include "core/constants.h"
+#include "core/gimbal.h"
 #include "core/small_angle_trig.h"
 
 namespace lass {
@@ -14,6 +16,29 @@ namespace {
 
 double entry(std::span<const double> v, std::size_t i, double missing) {
   return i < v.size() ? v[i] : missing;
+}
+
+// The thrust sums from the roll-sign groups (core/gimbal.h) when each group's engines share one
+// gimbal pair (that of its first engine); false, nothing added, when some engine differs.
+template <class AddDirection>
+bool grouped_sum(const EngineGroups& groups, std::span<const double> pitch,
+                 std::span<const double> yaw, const AddDirection& add_direction, ThrustSum& sum) {
+  const std::size_t n = pitch.size();  // the engines' count (and yaw's)
+  if (static_cast<std::size_t>(groups.count) != n) return false;
+  std::array<std::size_t, 3> first = {n, n, n};
+  for (std::size_t i = n; i-- > 0;) first[static_cast<std::size_t>(groups.group[i])] = i;
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t f = first[static_cast<std::size_t>(groups.group[i])];
+    if (!(pitch[i] == pitch[f] && yaw[i] == yaw[f])) return false;
+  }
+  const double t = sum.thrust_per_engine_lbf;
+  for (std::size_t k = 0; k < 3; ++k) {
+    if (first[k] == n) continue;
+    add_direction(pitch[first[k]], yaw[first[k]], t * groups.weight[k],
+                  t * groups.weighted_position_ft[k]);
+  }
+  sum.thrust_total_lbf = t * groups.running;
+  return true;
 }
 
 }  // namespace
@@ -70,38 +95,64 @@ ThrustSum total_thrust(const EngineSet& engines, double pressure_psf, const Eige
   // 5.4.3: T_T = T_TA * EPT, the same fraction on every engine.
   sum.thrust_per_engine_lbf = engine_thrust_lbf(engines, pressure_psf) * command.throttle;
   // Engines of a cluster share few distinct gimbal pairs (common pitch +/- the roll
-  // differential, common yaw): the unit thrust direction of the last two pairs is reused.
-  struct Cached {
-    double pitch = NAN, yaw = NAN;
-    Eigen::Vector3d unit;
-  } cache[2];
-  // The pairs differ in pitch only (one common yaw): its cos and sin are kept as well.
+  // differential, common yaw). For the engines of one direction u the moment sum is
+  // sum (L_i - CG) x (T_i u) = (sum T_i L_i - CG sum T_i) x u: per engine only T_i and T_i L_i
+  // are summed, and the direction, force and moment are formed once per distinct pair.
+  struct Direction {
+    double pitch, yaw;   // the gimbal pair
+    double t;            // sum T_i
+    Eigen::Vector3d tl;  // sum T_i L_i
+  };
+  constexpr int kDirections = 4;  // the roll-sign groups of 5.7.3.4.3 and one more
+  std::array<Direction, kDirections> dirs;
+  int count = 0;
+  // The pairs mostly differ in pitch only (one common yaw): its cos and sin are kept.
   double yaw_of_trig = NAN, cy = 1, sy = 0;
+  const auto add_direction = [&](double bp, double by, double t, const Eigen::Vector3d& tl) {
+    // gimbaled_thrust_body(1.0, bp, by) term for term (1.0 * x == x).
+    if (!(by == yaw_of_trig)) yaw_of_trig = by, small_angle_sin_cos(by, sy, cy);
+    double sp, cp;
+    small_angle_sin_cos(bp, sp, cp);
+    const Eigen::Vector3d u(cp * cy, sy, -sp * cy);
+    sum.force_body_lbf += t * u;
+    sum.moment_body_ftlbf += (tl - t * cg_ft).cross(u);
+  };
   // Without engine factors every engine gives thrust_per_engine_lbf (x * 1.0 == x exactly).
   const bool all_running = command.engine_factor.empty();
-  for (std::size_t i = 0; i < n; ++i) {
-    const double t = all_running ? sum.thrust_per_engine_lbf
-                                 : sum.thrust_per_engine_lbf * entry(command.engine_factor, i, 1.0);
-    const double bp = entry(command.pitch_gimbal_rad, i, 0.0),
-                 by = entry(command.yaw_gimbal_rad, i, 0.0);
-    Cached* c = cache[0].pitch == bp && cache[0].yaw == by   ? &cache[0]
-                : cache[1].pitch == bp && cache[1].yaw == by ? &cache[1]
-                                                             : nullptr;
-    if (!c) {
-      // gimbaled_thrust_body(1.0, bp, by) term for term (1.0 * x == x).
-      if (!(by == yaw_of_trig)) yaw_of_trig = by, small_angle_sin_cos(by, sy, cy);
-      double sp, cp;
-      small_angle_sin_cos(bp, sp, cp);
-      cache[1] = cache[0];
-      cache[0] = {bp, by, Eigen::Vector3d(cp * cy, sy, -sp * cy)};
-      c = &cache[0];
-    }
-    const Eigen::Vector3d f = t * c->unit;
-    sum.force_body_lbf += f;
-    sum.moment_body_ftlbf += thrust_moment_about_cg(engines.positions_ft[i], cg_ft, f);
+  double running = 0;  // sum of P_E(i), for the propellant flow
+  const auto add_engine = [&](std::size_t i, double factor, double bp, double by) {
+    const double t = all_running ? sum.thrust_per_engine_lbf : sum.thrust_per_engine_lbf * factor;
+    running += factor;
     sum.thrust_total_lbf += t;
+    int k = 0;
+    while (k < count && !(dirs[k].pitch == bp && dirs[k].yaw == by)) ++k;
+    if (k == kDirections) {  // more distinct pairs than kept: this engine on its own
+      add_direction(bp, by, t, t * engines.positions_ft[i]);
+      return;
+    }
+    if (k == count) dirs[count++] = {bp, by, 0.0, Eigen::Vector3d::Zero()};
+    dirs[k].t += t;
+    dirs[k].tl += t * engines.positions_ft[i];
+  };
+  const std::span<const double> pitch = command.pitch_gimbal_rad, yaw = command.yaw_gimbal_rad,
+                                factor = command.engine_factor;
+  const bool full = pitch.size() >= n && yaw.size() >= n && (all_running || factor.size() >= n);
+  if (full && command.groups &&
+      grouped_sum(*command.groups, pitch.first(n), yaw.first(n), add_direction, sum)) {
+    sum.mass_flow_slug_s = engines.mass_flow_slug_s() * command.throttle * command.groups->running;
+    return sum;
   }
-  sum.mass_flow_slug_s = mass_flow_slug_s(engines, command.throttle, command.engine_factor);
+  if (full) {
+    // Every span full (always, from the sequencer): no per-entry bounds tests.
+    for (std::size_t i = 0; i < n; ++i)
+      add_engine(i, all_running ? 1.0 : factor[i], pitch[i], yaw[i]);
+  } else {
+    for (std::size_t i = 0; i < n; ++i)
+      add_engine(i, entry(factor, i, 1.0), entry(pitch, i, 0.0), entry(yaw, i, 0.0));
+  }
+  for (int k = 0; k < count; ++k) add_direction(dirs[k].pitch, dirs[k].yaw, dirs[k].t, dirs[k].tl);
+  // mass_flow_slug_s(engines, command.throttle, command.engine_factor), its sum formed above.
+  sum.mass_flow_slug_s = engines.mass_flow_slug_s() * command.throttle * running;
   return sum;
 }
 

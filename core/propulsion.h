@@ -26,6 +26,8 @@ Eigen::Vector3d thrust_moment_about_cg(const Eigen::Vector3d& engine_position_ft
                                        const Eigen::Vector3d& cg_ft,
                                        const Eigen::Vector3d& force_body_lbf);
 
+struct EngineGroups;  // core/gimbal.h
+
 // What EOM commands the engines to do on one pass.
 struct EngineCommand {
   std::span<const double> pitch_gimbal_rad;  // EBP(i) (offset EBPO already added), count() long
@@ -33,6 +35,10 @@ struct EngineCommand {
   double throttle = 1.0;                     // EPT, fractional throttle (5.4.3: T_T = T_TA EPT)
   // P_E(i) of 5.7.3.1, "percent thrust due to engine out": 1 running, 0 out. Empty: all run.
   std::span<const double> engine_factor = {};
+  // Optional: engine_groups(engines, engine_factor). When every engine of each roll-sign group has
+  // the same gimbal pair (as the autopilots command), the sums come from the groups' weighted
+  // positions instead of engine by engine.
+  const EngineGroups* groups = nullptr;
 };
 
 // Sum over all engines. Linear in EngineCommand::throttle.

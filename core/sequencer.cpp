@@ -75,6 +75,7 @@ void set_configuration(FlightState& s, const Configuration& cfg) {
   s.cfg = &cfg;
   s.z_cf_ft = 0;
   for (const auto& p : cfg.engines.positions_ft) s.z_cf_ft += p.z() / cfg.engines.count();
+  s.engine_groups = engine_groups(cfg.engines, engine_factors(s));
 }
 
 // FUN over one flight state: the seed's master control (5.1), one object per call so that the
@@ -288,6 +289,7 @@ class Fun {
       const auto k = static_cast<std::size_t>(i);
       s_.engine_factor[k] = factor.empty() ? 1.0 : factor[k];
     }
+    s_.engine_groups = engine_groups(s_.cfg->engines, engine_factors(s_));
     s_.unlimited_thrust_accel_fps2 = unlimited_thrust(s_, s_.env).thrust_total_lbf / s_.mass_slug;
     emit("engine_out", "orbiter engine 1 fails");
   }
@@ -317,6 +319,8 @@ class Fun {
     in.mass = s_.env.mass;
     in.thrust_per_engine_lbf =
         std::span<const double>(per_engine.data(), static_cast<std::size_t>(n));
+    in.engine_groups = &s_.engine_groups;
+    in.engine_thrust_lbf = per_engine_lbf * s_.throttle;
     in.engines_on = s_.engines_on;
     in.separated = s_.phase != Phase::kBoost && s_.phase != Phase::kStaging;
     in.pressure_psf = s_.env.atmosphere.pressure_psf;

@@ -270,6 +270,56 @@ TEST(GimbalModel, NoThrustNoAngles) {
 }
 
 // The lone engine: exactly one of two or more engines with positive thrust, else -1.
+TEST(EngineGroups, SumTheFactorsAndPositionsOfEachRollSignGroup) {
+  // Booster ring: six engines right (+ in the seed's list), six left; none on the plane.
+  const EngineSet& b = builtin().mated.engines;
+  std::vector<double> factor(12, 1.0);
+  factor[2] = 0.5;  // engine 3, right
+  const EngineGroups g = engine_groups(b, factor);
+  ASSERT_EQ(g.count, 12);
+  EXPECT_EQ(g.group[0], 2);
+  EXPECT_EQ(g.group[1], 0);
+  EXPECT_EQ(g.present, 0b101u);
+  EXPECT_DOUBLE_EQ(g.weight[2], 5.5);
+  EXPECT_DOUBLE_EQ(g.weight[0], 6.0);
+  EXPECT_DOUBLE_EQ(g.weight[1], 0.0);
+  EXPECT_DOUBLE_EQ(g.running, 11.5);
+  Eigen::Vector3d right = Eigen::Vector3d::Zero();
+  for (std::size_t i = 0; i < 12; ++i)
+    if (roll_sign(b.positions_ft[i]) > 0) right += factor[i] * b.positions_ft[i];
+  EXPECT_LT((g.weighted_position_ft[2] - right).norm(), 1e-9);
+  EXPECT_EQ(engine_groups(b).running, 12.0);  // no factors: all 1
+}
+
+TEST(EngineGroups, GroupedSolveMatchesThePerEngineSolve) {
+  // The same angles (to rounding) whether the thrust-weighted arms are summed per engine or come
+  // from the groups, with an engine out and a lateral CG; Newton from a start and the sweeps.
+  const Configuration& c = builtin().mated;
+  Eigen::Vector3d cg = c.mass.at(120000).cg_ft;
+  cg.y() = 0.4;
+  const double per_engine = engine_thrust_lbf(c.engines, 1000);
+  std::vector<double> factor(12, 1.0);
+  factor[4] = 0;
+  std::vector<double> t(12);
+  for (std::size_t i = 0; i < 12; ++i) t[i] = per_engine * factor[i];
+  const EngineGroups groups = engine_groups(c.engines, factor);
+  const Eigen::Vector3d m(3e6, -2e7, 3e7);
+  const GimbalSolution a = solve_gimbals(c.engines, t, cg, m);
+  const GimbalSolution b = solve_gimbals(c.engines, groups, per_engine, cg, m);
+  const GimbalAngles start{a.pitch_common_rad + 2e-3, a.yaw_common_rad, a.roll_differential_rad};
+  const GimbalSolution n = solve_gimbals(c.engines, groups, per_engine, cg, m, {}, &start);
+  EXPECT_GE(n.newton_iterations, 1);
+  for (const GimbalSolution* g : {&b, &n}) {
+    EXPECT_NEAR(g->pitch_common_rad, a.pitch_common_rad, 1e-8);
+    EXPECT_NEAR(g->yaw_common_rad, a.yaw_common_rad, 1e-8);
+    EXPECT_NEAR(g->roll_differential_rad, a.roll_differential_rad, 1e-8);
+    for (std::size_t i = 0; i < 12; ++i) EXPECT_NEAR(g->pitch_rad[i], a.pitch_rad[i], 1e-8);
+  }
+  // The moment it gives, per engine through propulsion, is the commanded one.
+  const Eigen::Vector3d got = actual_moment(c.engines, 1000, cg, n, 4);
+  EXPECT_LT((got - m).norm(), 1e-9 * m.norm());
+}
+
 TEST(LoneRunningEngine, OnlyWhenExactlyOneOfSeveralRuns) {
   const double nan = std::nan("");
   EXPECT_EQ(lone_running_engine(std::vector<double>{}), -1);

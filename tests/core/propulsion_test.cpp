@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "core/constants.h"
+#include "core/gimbal.h"
 
 namespace lass {
 namespace {
@@ -127,6 +128,38 @@ TEST(Propulsion, TotalThrustAppliesThrottlePressureAndEngineOut) {
   EXPECT_NEAR(o.moment_body_ftlbf.z(), 2940000.0, 1e-6);
   EXPECT_DOUBLE_EQ(o.thrust_total_lbf, 294000.0);
   EXPECT_NEAR(o.mass_flow_slug_s, 0.7 * 32.105596, 1e-5);
+}
+
+TEST(Propulsion, GroupedSumsEqualThePerEngineSums) {
+  // Four engines, two each side: with the roll-sign groups' sums the force, moment, thrust and
+  // flow equal the engine-by-engine ones; with one engine's pair off its group's, they still
+  // do (the per-engine sums are taken then).
+  EngineSet e = engine_pair();
+  e.positions_ft = {{-10, 10, 1}, {-10, -10, 1}, {-12, 6, -2}, {-12, -6, -2}};
+  const std::array<double, 4> factor = {1.0, 0.0, 0.9, 1.0};
+  const EngineGroups groups = engine_groups(e, factor);
+  const Eigen::Vector3d cg(90, 0.3, -1);
+  for (const bool off_group : {false, true}) {
+    std::array<double, 4> pitch = {0.03, -0.01, 0.03, -0.01}, yaw = {0.02, 0.02, 0.02, 0.02};
+    if (off_group) pitch[2] = 0.05;
+    EngineCommand c{pitch, yaw, 0.8, factor};
+    const ThrustSum plain = total_thrust(e, 500.0, cg, c);
+    c.groups = &groups;
+    const ThrustSum grouped = total_thrust(e, 500.0, cg, c);
+    Eigen::Vector3d force = Eigen::Vector3d::Zero(), moment = Eigen::Vector3d::Zero();
+    for (std::size_t i = 0; i < 4; ++i) {
+      const Eigen::Vector3d f =
+          gimbaled_thrust_body(plain.thrust_per_engine_lbf * factor[i], pitch[i], yaw[i]);
+      force += f;
+      moment += thrust_moment_about_cg(e.positions_ft[i], cg, f);
+    }
+    for (const ThrustSum* s : {&plain, &grouped}) {
+      EXPECT_LT((s->force_body_lbf - force).norm(), 1e-9 * force.norm()) << off_group;
+      EXPECT_LT((s->moment_body_ftlbf - moment).norm(), 1e-9 * moment.norm()) << off_group;
+      EXPECT_NEAR(s->thrust_total_lbf, 2.9 * plain.thrust_per_engine_lbf, 1e-6);
+      EXPECT_NEAR(s->mass_flow_slug_s, mass_flow_slug_s(e, 0.8, factor), 1e-12);
+    }
+  }
 }
 
 TEST(Propulsion, ThrottleLimitHoldsTheAccelerationLimit) {
