@@ -237,21 +237,27 @@ void IdealAutopilot::step(const Configuration& config, const AutopilotInput& in,
     return;
   }
 
+  // The engines' sums from the configuration's groups when given (core/gimbal.h).
+  const bool grouped = in.engine_groups && in.engine_groups->count == config.engines.count();
   // 5.7.3.1: total thrust below T_MIN, gimbals zero.
   double total = 0;
-  for (double t : in.thrust_per_engine_lbf) total += t;
+  if (grouped)
+    total = in.engine_thrust_lbf * in.engine_groups->running;
+  else
+    for (double t : in.thrust_per_engine_lbf) total += t;
   if (total < p_.min_thrust_lbf) {
     out.thrust_below_min = true;
     return;
   }
   const Eigen::Vector3d moment = out.commanded_moment_ftlbf + untrimmed;
-  if (const int lone = lone_running_engine(in.thrust_per_engine_lbf); lone >= 0) {
+  // (T > 0 here: an engine runs exactly when its factor is positive.)
+  const int lone = grouped ? in.engine_groups->lone : lone_running_engine(in.thrust_per_engine_lbf);
+  if (lone >= 0) {
     one_engine_left(config.engines, lone, in.thrust_per_engine_lbf[static_cast<std::size_t>(lone)],
                     in.mass.cg_ft, moment, out);
     return;
   }
   const GimbalAngles* start = gimbal_start_ ? &*gimbal_start_ : nullptr;
-  const bool grouped = in.engine_groups && in.engine_groups->count == config.engines.count();
   const GimbalSolution g =
       grouped ? solve_gimbals(config.engines, *in.engine_groups, in.engine_thrust_lbf,
                               in.mass.cg_ft, moment, p_.gimbal, start)

@@ -54,20 +54,19 @@ int solve_newton(const GroupSums& g, const Eigen::Vector3d& m, const GimbalOptio
     // sin and cos of bP - bR, bP, bP + bR by the angle sums.
     const double sn[3] = {sp * cr - cp * sr, sp, sp * cr + cp * sr};
     const double cs[3] = {cp * cr + sp * sr, cp, cp * cr - sp * sr};
-    double py = 0, cyy = 0, pyg = 0, cyg = 0, zc = 0, w = 0, wg = 0;
-    for (int i = 0; i < 3; ++i) {
-      const double s = i - 1;
-      const double a = g.ty[i] * sn[i], b = g.ty[i] * cs[i];
-      const double zci = g.tz[i] * cs[i] - g.td[i] * sn[i];
-      const double wi = -g.tz[i] * sn[i] - g.td[i] * cs[i];
-      py += a;
-      cyy += b;
-      pyg += s * a;
-      cyg += s * b;
-      zc += zci;
-      w += wi;
-      wg += s * wi;
+    // Per group: T y' sin, T y' cos, M_Y's and its derivative's terms; summed over the groups,
+    // and weighted by s = -1, 0, +1 (group 2 less group 0).
+    double a[3], b[3], zc3[3], w3[3];
+    for (std::size_t i = 0; i < 3; ++i) {
+      a[i] = g.ty[i] * sn[i];
+      b[i] = g.ty[i] * cs[i];
+      zc3[i] = g.tz[i] * cs[i] - g.td[i] * sn[i];
+      w3[i] = -g.tz[i] * sn[i] - g.td[i] * cs[i];
     }
+    const double py = a[0] + a[1] + a[2], pyg = a[2] - a[0];
+    const double cyy = b[0] + b[1] + b[2], cyg = b[2] - b[0];
+    const double zc = zc3[0] + zc3[1] + zc3[2];
+    const double w = w3[0] + w3[1] + w3[2], wg = w3[2] - w3[0];
     const Eigen::Vector3d residual(-cy * py - sy * g.sum_z - m.x(), cy * zc - m.y(),
                                    -sy * g.sum_d - cy * cyy - m.z());
     Eigen::Matrix3d jac;                                  // rows M_X, M_Y, M_Z; columns bP, bY, bR
@@ -179,11 +178,9 @@ void limit_per_engine(const EngineSet& engines, const signed char* group, unsign
   const std::array<double, 3> pitch = {limit(bp - br, saturated[0]), limit(bp, saturated[1]),
                                        limit(bp + br, saturated[2])};
   const double yaw = limit(out.yaw_common_rad, out.yaw_saturated);
-  for (int i = 0; i < out.count; ++i) {
-    const std::size_t u = static_cast<std::size_t>(i);
-    out.pitch_rad[u] = pitch[static_cast<std::size_t>(group[u])];
-    out.yaw_rad[u] = yaw;
-  }
+  const std::size_t n = static_cast<std::size_t>(out.count);  // a local: group may alias out
+  for (std::size_t u = 0; u < n; ++u) out.pitch_rad[u] = pitch[static_cast<std::size_t>(group[u])];
+  std::fill_n(out.yaw_rad.begin(), n, yaw);
   for (unsigned k = 0; k < 3; ++k)
     if ((present >> k & 1u) && saturated[k]) out.pitch_saturated = true;
 }
@@ -202,10 +199,13 @@ EngineGroups engine_groups(const EngineSet& engines, std::span<const double> eng
     const int k = roll_sign(p) + 1;
     g.group[u] = static_cast<signed char>(k);
     g.present |= 1u << k;
+    if (g.first[static_cast<std::size_t>(k)] < 0) g.first[static_cast<std::size_t>(k)] = i;
     g.weight[static_cast<std::size_t>(k)] += f;
     g.weighted_position_ft[static_cast<std::size_t>(k)] += f * p;
     g.running += f;
   }
+  if (!engine_factor.empty())
+    g.lone = lone_running_engine(engine_factor.first(static_cast<std::size_t>(n)));
   return g;
 }
 

@@ -39,10 +39,12 @@ struct EngineGroups {
   int count = 0;                                 // engines; 0 when above kMaxEngines (unused)
   std::array<signed char, kMaxEngines> group{};  // g of each engine
   unsigned present = 0;                          // bit g set: some engine is in group g
+  std::array<int, 3> first = {-1, -1, -1};       // the group's first engine, -1 for none
   std::array<double, 3> weight{};                // sum of P_E(i) over the group
   std::array<Eigen::Vector3d, 3> weighted_position_ft{
       Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};  // sum P_E L_i
   double running = 0;  // sum of P_E(i) over all engines, in engine order
+  int lone = -1;       // lone_running_engine of the factors: the only one of two or more running
 };
 
 // engine_factor: P_E(i), count() entries, or empty (all 1).

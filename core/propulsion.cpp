@@ -18,24 +18,50 @@ double entry(std::span<const double> v, std::size_t i, double missing) {
   return i < v.size() ? v[i] : missing;
 }
 
+// Force and moment about the CG of the engines along one gimbal pair (bP, bY), from their thrust
+// t = sum T_i and moment point tl = sum T_i L_i: t u and sum (L_i - CG) x (T_i u) =
+// (tl - t CG) x u, u the unit thrust direction. The pairs mostly differ in pitch only (one common
+// yaw): the yaw's cos and sin are kept from the last pair.
+class DirectionSums {
+ public:
+  DirectionSums(const Eigen::Vector3d& cg_ft, ThrustSum& sum) : cg_(cg_ft), sum_(sum) {}
+  void add(double bp, double by, double t, const Eigen::Vector3d& tl) {
+    // gimbaled_thrust_body(1.0, bp, by) term for term (1.0 * x == x).
+    if (!(by == yaw_)) yaw_ = by, small_angle_sin_cos(by, sy_, cy_);
+    double sp, cp;
+    small_angle_sin_cos(bp, sp, cp);
+    const Eigen::Vector3d u(cp * cy_, sy_, -sp * cy_);
+    sum_.force_body_lbf += t * u;
+    sum_.moment_body_ftlbf += (tl - t * cg_).cross(u);
+  }
+
+ private:
+  const Eigen::Vector3d& cg_;
+  ThrustSum& sum_;
+  double yaw_ = NAN, sy_ = 0, cy_ = 1;
+};
+
 // The thrust sums from the roll-sign groups (core/gimbal.h) when each group's engines share one
 // gimbal pair (that of its first engine); false, nothing added, when some engine differs.
-template <class AddDirection>
 bool grouped_sum(const EngineGroups& groups, std::span<const double> pitch,
-                 std::span<const double> yaw, const AddDirection& add_direction, ThrustSum& sum) {
+                 std::span<const double> yaw, DirectionSums& directions, ThrustSum& sum) {
   const std::size_t n = pitch.size();  // the engines' count (and yaw's)
   if (static_cast<std::size_t>(groups.count) != n) return false;
-  std::array<std::size_t, 3> first = {n, n, n};
-  for (std::size_t i = n; i-- > 0;) first[static_cast<std::size_t>(groups.group[i])] = i;
+  std::array<double, 3> group_pitch{}, group_yaw{};
+  for (std::size_t k = 0; k < 3; ++k) {
+    if (groups.first[k] < 0) continue;
+    group_pitch[k] = pitch[static_cast<std::size_t>(groups.first[k])];
+    group_yaw[k] = yaw[static_cast<std::size_t>(groups.first[k])];
+  }
   for (std::size_t i = 0; i < n; ++i) {
-    const std::size_t f = first[static_cast<std::size_t>(groups.group[i])];
-    if (!(pitch[i] == pitch[f] && yaw[i] == yaw[f])) return false;
+    const std::size_t k = static_cast<std::size_t>(groups.group[i]);
+    if (!(pitch[i] == group_pitch[k] && yaw[i] == group_yaw[k])) return false;
   }
   const double t = sum.thrust_per_engine_lbf;
   for (std::size_t k = 0; k < 3; ++k) {
-    if (first[k] == n) continue;
-    add_direction(pitch[first[k]], yaw[first[k]], t * groups.weight[k],
-                  t * groups.weighted_position_ft[k]);
+    if (groups.first[k] < 0) continue;
+    directions.add(group_pitch[k], group_yaw[k], t * groups.weight[k],
+                   t * groups.weighted_position_ft[k]);
   }
   sum.thrust_total_lbf = t * groups.running;
   return true;
@@ -106,17 +132,7 @@ ThrustSum total_thrust(const EngineSet& engines, double pressure_psf, const Eige
   constexpr int kDirections = 4;  // the roll-sign groups of 5.7.3.4.3 and one more
   std::array<Direction, kDirections> dirs;
   int count = 0;
-  // The pairs mostly differ in pitch only (one common yaw): its cos and sin are kept.
-  double yaw_of_trig = NAN, cy = 1, sy = 0;
-  const auto add_direction = [&](double bp, double by, double t, const Eigen::Vector3d& tl) {
-    // gimbaled_thrust_body(1.0, bp, by) term for term (1.0 * x == x).
-    if (!(by == yaw_of_trig)) yaw_of_trig = by, small_angle_sin_cos(by, sy, cy);
-    double sp, cp;
-    small_angle_sin_cos(bp, sp, cp);
-    const Eigen::Vector3d u(cp * cy, sy, -sp * cy);
-    sum.force_body_lbf += t * u;
-    sum.moment_body_ftlbf += (tl - t * cg_ft).cross(u);
-  };
+  DirectionSums directions(cg_ft, sum);
   // Without engine factors every engine gives thrust_per_engine_lbf (x * 1.0 == x exactly).
   const bool all_running = command.engine_factor.empty();
   double running = 0;  // sum of P_E(i), for the propellant flow
@@ -127,7 +143,7 @@ ThrustSum total_thrust(const EngineSet& engines, double pressure_psf, const Eige
     int k = 0;
     while (k < count && !(dirs[k].pitch == bp && dirs[k].yaw == by)) ++k;
     if (k == kDirections) {  // more distinct pairs than kept: this engine on its own
-      add_direction(bp, by, t, t * engines.positions_ft[i]);
+      directions.add(bp, by, t, t * engines.positions_ft[i]);
       return;
     }
     if (k == count) dirs[count++] = {bp, by, 0.0, Eigen::Vector3d::Zero()};
@@ -138,7 +154,7 @@ ThrustSum total_thrust(const EngineSet& engines, double pressure_psf, const Eige
                                 factor = command.engine_factor;
   const bool full = pitch.size() >= n && yaw.size() >= n && (all_running || factor.size() >= n);
   if (full && command.groups &&
-      grouped_sum(*command.groups, pitch.first(n), yaw.first(n), add_direction, sum)) {
+      grouped_sum(*command.groups, pitch.first(n), yaw.first(n), directions, sum)) {
     sum.mass_flow_slug_s = engines.mass_flow_slug_s() * command.throttle * command.groups->running;
     return sum;
   }
@@ -150,7 +166,7 @@ ThrustSum total_thrust(const EngineSet& engines, double pressure_psf, const Eige
     for (std::size_t i = 0; i < n; ++i)
       add_engine(i, entry(factor, i, 1.0), entry(pitch, i, 0.0), entry(yaw, i, 0.0));
   }
-  for (int k = 0; k < count; ++k) add_direction(dirs[k].pitch, dirs[k].yaw, dirs[k].t, dirs[k].tl);
+  for (int k = 0; k < count; ++k) directions.add(dirs[k].pitch, dirs[k].yaw, dirs[k].t, dirs[k].tl);
   // mass_flow_slug_s(engines, command.throttle, command.engine_factor), its sum formed above.
   sum.mass_flow_slug_s = engines.mass_flow_slug_s() * command.throttle * running;
   return sum;

@@ -288,7 +288,15 @@ TEST(EngineGroups, SumTheFactorsAndPositionsOfEachRollSignGroup) {
   for (std::size_t i = 0; i < 12; ++i)
     if (roll_sign(b.positions_ft[i]) > 0) right += factor[i] * b.positions_ft[i];
   EXPECT_LT((g.weighted_position_ft[2] - right).norm(), 1e-9);
+  EXPECT_EQ(g.first[2], 0);
+  EXPECT_EQ(g.first[0], 1);
+  EXPECT_EQ(g.first[1], -1);
+  EXPECT_EQ(g.lone, -1);
   EXPECT_EQ(engine_groups(b).running, 12.0);  // no factors: all 1
+  // The orbiter with its first engine out: the second runs alone.
+  const EngineSet& o = builtin().orbiter.engines;
+  EXPECT_EQ(engine_groups(o, std::vector<double>{0.0, 1.0}).lone, 1);
+  EXPECT_EQ(engine_groups(o).lone, -1);
 }
 
 TEST(EngineGroups, GroupedSolveMatchesThePerEngineSolve) {
