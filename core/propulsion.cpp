@@ -24,20 +24,25 @@ double entry(std::span<const double> v, std::size_t i, double missing) {
 // yaw): the yaw's cos and sin are kept from the last pair.
 class DirectionSums {
  public:
-  DirectionSums(const Eigen::Vector3d& cg_ft, ThrustSum& sum) : cg_(cg_ft), sum_(sum) {}
+  explicit DirectionSums(const Eigen::Vector3d& cg_ft) : cg_(cg_ft) {}
   void add(double bp, double by, double t, const Eigen::Vector3d& tl) {
     // gimbaled_thrust_body(1.0, bp, by) term for term (1.0 * x == x).
     if (!(by == yaw_)) yaw_ = by, small_angle_sin_cos(by, sy_, cy_);
     double sp, cp;
     small_angle_sin_cos(bp, sp, cp);
     const Eigen::Vector3d u(cp * cy_, sy_, -sp * cy_);
-    sum_.force_body_lbf += t * u;
-    sum_.moment_body_ftlbf += (tl - t * cg_).cross(u);
+    force_ += t * u;
+    moment_ += (tl - t * cg_).cross(u);
+  }
+  // Into `sum` (its force and moment were zero).
+  void write(ThrustSum& sum) const {
+    sum.force_body_lbf = force_;
+    sum.moment_body_ftlbf = moment_;
   }
 
  private:
-  const Eigen::Vector3d& cg_;
-  ThrustSum& sum_;
+  Eigen::Vector3d cg_;
+  Eigen::Vector3d force_ = Eigen::Vector3d::Zero(), moment_ = Eigen::Vector3d::Zero();
   double yaw_ = NAN, sy_ = 0, cy_ = 1;
 };
 
@@ -63,6 +68,7 @@ bool grouped_sum(const EngineGroups& groups, std::span<const double> pitch,
     directions.add(group_pitch[k], group_yaw[k], t * groups.weight[k],
                    t * groups.weighted_position_ft[k]);
   }
+  directions.write(sum);
   sum.thrust_total_lbf = t * groups.running;
   return true;
 }
@@ -132,7 +138,7 @@ ThrustSum total_thrust(const EngineSet& engines, double pressure_psf, const Eige
   constexpr int kDirections = 4;  // the roll-sign groups of 5.7.3.4.3 and one more
   std::array<Direction, kDirections> dirs;
   int count = 0;
-  DirectionSums directions(cg_ft, sum);
+  DirectionSums directions(cg_ft);
   // Without engine factors every engine gives thrust_per_engine_lbf (x * 1.0 == x exactly).
   const bool all_running = command.engine_factor.empty();
   double running = 0;  // sum of P_E(i), for the propellant flow
@@ -167,6 +173,7 @@ ThrustSum total_thrust(const EngineSet& engines, double pressure_psf, const Eige
       add_engine(i, entry(factor, i, 1.0), entry(pitch, i, 0.0), entry(yaw, i, 0.0));
   }
   for (int k = 0; k < count; ++k) directions.add(dirs[k].pitch, dirs[k].yaw, dirs[k].t, dirs[k].tl);
+  directions.write(sum);
   // mass_flow_slug_s(engines, command.throttle, command.engine_factor), its sum formed above.
   sum.mass_flow_slug_s = engines.mass_flow_slug_s() * command.throttle * running;
   return sum;
