@@ -8,6 +8,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <cstddef>
 
 #include "core/vehicle.h"
 
@@ -34,6 +35,15 @@ SurfaceAuthority surface_authority(const Aerosurfaces& s, const AeroReference& r
 SurfaceTrim surface_trim(const SurfaceAuthority& authority,
                          const Eigen::Vector3d& aero_moment_ftlbf, bool have_surfaces,
                          double tolerance_ftlbf = 0);
+
+// surface_trim(surface_authority(s, ref, q_psf, mach), aero_moment_ftlbf, !s.empty(),
+// tolerance_ftlbf) for tolerance_ftlbf >= 0, looking up only the pitch table the moment's sign
+// asks for (the other bound cannot bind or saturate) and starting the Mach segment searches from
+// `mach_hint` (one hint for the four tables: they share their Mach break points as read). The
+// same result: what the autopilots take every minor cycle.
+SurfaceTrim surface_trim(const Aerosurfaces& s, const AeroReference& ref, double q_psf, double mach,
+                         const Eigen::Vector3d& aero_moment_ftlbf, double tolerance_ftlbf,
+                         std::size_t& mach_hint);
 
 // The tolerance the autopilots use: a moment-coefficient excess of 0.001 (q S c).
 double trim_tolerance_ftlbf(const AeroReference& ref, double q_psf);

@@ -17,10 +17,11 @@ EulerAngles wrapped_difference(const EulerAngles& to, const EulerAngles& from) {
 
 void trim_with_surfaces(const Configuration& config, const AutopilotInput& in,
                         AutopilotOutput& out) {
+  std::size_t fresh = 0;
   const SurfaceTrim t =
-      surface_trim(surface_authority(config.surfaces, config.aero.reference, in.q_psf, in.mach),
-                   in.aero_moment_ftlbf, !config.surfaces.empty(),
-                   trim_tolerance_ftlbf(config.aero.reference, in.q_psf));
+      surface_trim(config.surfaces, config.aero.reference, in.q_psf, in.mach, in.aero_moment_ftlbf,
+                   trim_tolerance_ftlbf(config.aero.reference, in.q_psf),
+                   in.surface_mach_hint ? *in.surface_mach_hint : fresh);
   out.surface_moment_ftlbf = t.moment_ftlbf;
   out.trim_saturated = t.saturated;
 }

@@ -37,6 +37,9 @@ struct AutopilotInput {
   Eigen::Vector3d aero_moment_ftlbf = Eigen::Vector3d::Zero();
   double q_psf = 0;
   double mach = 0;
+  // Optional: where the surfaces' Mach segment search starts, updated (any value gives the same
+  // trim; Environment::surface_hint carries it from one minor cycle to the next).
+  std::size_t* surface_mach_hint = nullptr;
 };
 
 // Euler-angle difference to - from, each component wrapped to [-pi, pi] so that a command of

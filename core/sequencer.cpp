@@ -325,6 +325,7 @@ class Fun {
     in.aero_moment_ftlbf = s_.env.aero.static_moment_body_ftlbf;
     in.q_psf = s_.env.aero.q_psf;
     in.mach = s_.env.aero.mach;
+    in.surface_mach_hint = &s_.env.surface_hint;
     const bool use_conventional = c_.sc.autopilot == AutopilotKind::kConventional && s_.engines_on;
     if (use_conventional)
       s_.ap = s_.conventional.step(*s_.cfg, in);

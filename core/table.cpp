@@ -35,8 +35,13 @@ Table1D::Table1D(std::vector<double> x, std::vector<double> y, Extrapolation ex)
 }
 
 double Table1D::operator()(double v) const {
+  std::size_t fresh = 0;  // segment_index with any hint gives the plain search's segment
+  return (*this)(v, fresh);
+}
+
+double Table1D::operator()(double v, std::size_t& hint) const {
   if (x_.size() == 1) return y_[0];
-  const std::size_t i = segment_index(x_, v);
+  const std::size_t i = segment_index(x_, v, hint);
   const double f = fraction(x_, i, v, ex_);
   return y_[i] + f * (y_[i + 1] - y_[i]);
 }

@@ -40,6 +40,8 @@ class Table1D {
   Table1D() = default;
   Table1D(std::vector<double> x, std::vector<double> y, Extrapolation ex = Extrapolation::kLinear);
   double operator()(double x) const;
+  // The same value, the segment search starting from `hint` (segment_index's hinted form).
+  double operator()(double x, std::size_t& hint) const;
   const std::vector<double>& x() const { return x_; }
   const std::vector<double>& y() const { return y_; }
   bool empty() const { return x_.empty(); }

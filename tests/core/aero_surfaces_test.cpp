@@ -53,6 +53,34 @@ TEST(AeroSurfaces, AuthorityScalesWithQAndSeparatesNoseUpFromNoseDown) {
   EXPECT_EQ(surface_authority(Aerosurfaces{}, r, 100, 1).positive_ftlbf.norm(), 0.0);
 }
 
+// The autopilots' form (one pitch table, a carried Mach hint) gives the composition's trim
+// exactly, for either sign of every axis, at saturation and below, over and beyond the table.
+TEST(AeroSurfaces, HintedTrimEqualsAuthorityThenTrim) {
+  const Configuration& c = builtin().orbiter;
+  const AeroReference& ref = c.aero.reference;
+  std::size_t hint = 5;  // any start
+  int saturated = 0;
+  for (double mach : {0.1, 0.3, 0.95, 2.0, 4.5, 0.5, 12.0, 30.0, 40.0, 1.1}) {
+    for (double scale : {-2e7, -3e5, -1.0, 0.0, 1.0, 3e5, 2e7}) {
+      const double q = 400, tol = trim_tolerance_ftlbf(ref, q);
+      const Eigen::Vector3d m = scale * Eigen::Vector3d(0.3, 1.0, -0.7);
+      const SurfaceTrim want =
+          surface_trim(surface_authority(c.surfaces, ref, q, mach), m, true, tol);
+      const SurfaceTrim got = surface_trim(c.surfaces, ref, q, mach, m, tol, hint);
+      for (int k = 0; k < 3; ++k) {
+        EXPECT_EQ(got.moment_ftlbf[k], want.moment_ftlbf[k]) << mach << " " << scale << " " << k;
+        EXPECT_EQ(got.saturated[static_cast<std::size_t>(k)],
+                  want.saturated[static_cast<std::size_t>(k)]);
+      }
+      saturated += want.any_saturated();
+    }
+  }
+  EXPECT_GT(saturated, 0);  // the large moments exceed the authority
+  const SurfaceTrim none = surface_trim(Aerosurfaces{}, ref, 400, 2, {1e6, 1e6, 1e6}, 0, hint);
+  EXPECT_EQ(none.moment_ftlbf, Eigen::Vector3d::Zero());
+  EXPECT_FALSE(none.any_saturated());
+}
+
 TEST(AeroSurfaces, DryOrbiterTrimsOverAlphaZeroToFiftyAndItsCgTravel) {
   const Configuration& o = builtin().orbiter;
   const Vehicle& v = builtin();
