@@ -116,7 +116,9 @@ struct AeroTables {
     return {&cx, &cz, &cm, &cy_beta, &cl_beta, &cn_beta, &clp, &clr, &cnp, &cnr, &cmq};
   }
   // The tables above looked up together, bound by the loader once they are set (unbound: AERO
-  // looks each table up alone, with the same values).
+  // looks each table up alone, with the same values). The set holds its own copy of the values:
+  // code that changes a table afterwards must bind again (or reset lookup_set), else AERO keeps
+  // reading the old values.
   CoefficientSet lookup_set;
   void bind_lookup_set() { lookup_set = CoefficientSet::bind(coefficient_tables()); }
 };
