@@ -514,9 +514,8 @@ LoadedScenario load(const json& user_doc, const json* vehicle_given, const std::
   } catch (const ValidationError& e) {
     throw vehicle_error(e);
   }
-  if (!check_flight) return out;  // a study's case: the study's document and hash name it
   out.canonical = canonical_of(doc);
-  if (s.abort.enabled) {
+  if (s.abort.enabled && check_flight) {
     check_abort(s, out.vehicle, launch_key(out.canonical), errors);
     if (!errors.empty()) throw ValidationError(source, errors);
   }

@@ -41,9 +41,7 @@ nlohmann::json builtin_scenario(const std::string& name);
 LoadedScenario scenario_from_json(const nlohmann::json& doc, const std::string& source);
 // The same with the vehicle document given instead of read from vehicle_file, and (check_flight
 // false) without the rules that fly the launch (the abort time within its powered flight): a
-// Monte Carlo case, whose abort after the end of its powered flight is a row, not an error. Such
-// a case has no `canonical` document or `hash` of its own (empty: the study's name it, and
-// forming them was a twentieth of a case's work).
+// Monte Carlo case, whose abort after the end of its powered flight is a row, not an error.
 LoadedScenario scenario_from_documents(const nlohmann::json& doc,
                                        const nlohmann::json& vehicle_document,
                                        const std::string& source, bool check_flight);
