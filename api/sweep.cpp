@@ -13,6 +13,7 @@
 #include "api/csv_writer.h"
 #include "api/errors.h"
 #include "api/result_strings.h"
+#include "api/worker_threads.h"
 #include "core/constants.h"
 #include "core/sequencer.h"
 
@@ -111,14 +112,14 @@ SweepResult run_sweep(const LoadedScenario& base, double from_s, double to_s, do
   std::mutex mutex;
   std::size_t next = 0;              // the next case to start (under `mutex`)
   std::atomic<std::size_t> done{0};  // cases finished, for on_progress only
-  auto work = [&] {
+  auto work = [&](const std::atomic<bool>& failed) {
     for (;;) {
       std::size_t i;
       std::unique_ptr<Simulation> sim;
       LaunchScenario sc = base.scenario;
       {
         const std::lock_guard<std::mutex> lock(mutex);
-        if (next >= times.size()) return;
+        if (next >= times.size() || failed) return;
         if (control.stop && control.stop->load(std::memory_order_relaxed)) return;
         i = next++;
         sc.abort.enabled = true;
@@ -137,10 +138,7 @@ SweepResult run_sweep(const LoadedScenario& base, double from_s, double to_s, do
         control.on_progress(done.fetch_add(1, std::memory_order_relaxed) + 1, times.size());
     }
   };
-  std::vector<std::thread> pool;
-  for (unsigned j = 1; j < std::min<std::size_t>(jobs, times.size()); ++j) pool.emplace_back(work);
-  work();
-  for (auto& th : pool) th.join();
+  run_on_threads(std::min<std::size_t>(jobs, times.size()), work);
   // Stopped: cases 0..next-1 were started (in order) and all of them have finished.
   if (next < times.size()) {
     out.rows.resize(next);

@@ -270,6 +270,24 @@ TEST(MonteCarlo, AbortTimesForkEachCaseAndGiveAProbabilityPerTime) {
   EXPECT_THROW(study_from_json(doc, "s", {std::nullopt, std::nullopt, "130-150"}), ValidationError);
 }
 
+// An orbiter engine out after separation: the sweep of each case finds the case's orbiter
+// ignition (from its powered flight) and flies it; every row is an abort of the orbiter.
+TEST(MonteCarlo, AnOrbiterEngineOutStudyFliesEveryAbortTime) {
+  json doc = small_study(2);
+  doc["abort"] = builtin_scenario("abort-auto")["abort"];
+  doc["abort"]["failure"] = "orbiter_engine_out";
+  doc["abort"]["time_s"] = 300.0;
+  const MonteCarloStudy s = study_from_json(doc, "s", {std::nullopt, std::nullopt, "300:400:100"});
+  const json out = montecarlo_to_json(s, run_montecarlo(s, 2));
+  ASSERT_EQ(out["rows"].size(), 4u);
+  for (const json& row : out["rows"]) {
+    EXPECT_EQ(row["status"], "completed") << row.dump();
+    EXPECT_EQ(row["mode_flown"], "orbit") << row.dump();  // auto's choice with one engine left
+    EXPECT_TRUE(row["outcome"].is_string()) << row.dump();
+  }
+  EXPECT_EQ(out["by_abort_time"][1]["cases"], 2);
+}
+
 // Published values: 0 failures in n gives the one-sided bound (alpha)^(1/n); NASA/TP-2010-216447's
 // example, 2,000 cases with 2 failures show 99.73 % at 90 % confidence (one-sided: two-sided 80 %).
 TEST(MonteCarlo, ClopperPearsonBounds) {
