@@ -29,7 +29,10 @@ class TelemetryClosed(Exception):
 def frames(url, headers, fields=None, open_timeout=10):
     """Yields every frame (`hello`, `sample`, `event`, `abort_modes`, then `end`) as a dict and
     stops after `end`. `fields`: sent as a `subscribe` first, so samples carry only those keys and
-    `t_s`. Leaving the loop early closes the connection."""
+    `t_s`; the server narrows the samples after it reads the subscribe, and a replay may already
+    be on its way then, so the samples sent before it are narrowed here. Leaving the loop early
+    closes the connection."""
+    keep = None if not fields else {"t_s", *fields}
     inbox = queue.Queue()
     loop = asyncio.new_event_loop()
     task_box = {}
@@ -77,6 +80,8 @@ def frames(url, headers, fields=None, open_timeout=10):
                                 method="GET", url=url) from item
             if isinstance(item, BaseException):
                 raise item
+            if keep is not None and item.get("type") == "sample":
+                item["data"] = {k: v for k, v in item["data"].items() if k in keep}
             yield item
             if item.get("type") == "end":
                 return
