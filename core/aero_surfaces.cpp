@@ -11,22 +11,31 @@ double at_mach(const Table1D& t, double mach, std::size_t& hint) {
   return std::max(t(std::clamp(mach, t.x().front(), t.x().back()), hint), 0.0);
 }
 
-double at_mach(const Table1D& t, double mach) {
-  std::size_t fresh = 0;
-  return at_mach(t, mach, fresh);
+// Which pitch bounds to look up: both, or only the one a pitch moment of this sign needs.
+enum class PitchSides { kBoth, kUp, kDown };
+
+// The authority at (q, Mach), the Mach segment searches started from `hint`; a pitch bound not
+// asked for is left 0.
+SurfaceAuthority authority_at(const Aerosurfaces& s, const AeroReference& ref, double q_psf,
+                              double mach, std::size_t& hint, PitchSides pitch) {
+  SurfaceAuthority a;
+  if (s.empty()) return a;
+  const double qsc = q_psf * ref.area_ft2 * ref.chord_ft, qsb = q_psf * ref.area_ft2 * ref.span_ft;
+  const double roll = qsb * at_mach(s.roll_dcl, mach, hint);
+  const double yaw = qsb * at_mach(s.yaw_dcn, mach, hint);
+  a.positive_ftlbf = {roll, 0.0, yaw};
+  a.negative_ftlbf = {roll, 0.0, yaw};
+  if (pitch != PitchSides::kDown) a.positive_ftlbf.y() = qsc * at_mach(s.pitch_up_dcm, mach, hint);
+  if (pitch != PitchSides::kUp) a.negative_ftlbf.y() = qsc * at_mach(s.pitch_down_dcm, mach, hint);
+  return a;
 }
 
 }  // namespace
 
 SurfaceAuthority surface_authority(const Aerosurfaces& s, const AeroReference& ref, double q_psf,
                                    double mach) {
-  SurfaceAuthority a;
-  if (s.empty()) return a;
-  const double qsc = q_psf * ref.area_ft2 * ref.chord_ft, qsb = q_psf * ref.area_ft2 * ref.span_ft;
-  const double roll = qsb * at_mach(s.roll_dcl, mach), yaw = qsb * at_mach(s.yaw_dcn, mach);
-  a.positive_ftlbf = {roll, qsc * at_mach(s.pitch_up_dcm, mach), yaw};
-  a.negative_ftlbf = {roll, qsc * at_mach(s.pitch_down_dcm, mach), yaw};
-  return a;
+  std::size_t fresh = 0;
+  return authority_at(s, ref, q_psf, mach, fresh, PitchSides::kBoth);
 }
 
 double trim_tolerance_ftlbf(const AeroReference& ref, double q_psf) {
@@ -37,19 +46,11 @@ SurfaceTrim surface_trim(const Aerosurfaces& s, const AeroReference& ref, double
                          const Eigen::Vector3d& aero_moment_ftlbf, double tolerance_ftlbf,
                          std::size_t& mach_hint) {
   if (s.empty()) return {};
-  const double qsc = q_psf * ref.area_ft2 * ref.chord_ft, qsb = q_psf * ref.area_ft2 * ref.span_ft;
-  const double roll = qsb * at_mach(s.roll_dcl, mach, mach_hint);
-  const double yaw = qsb * at_mach(s.yaw_dcn, mach, mach_hint);
   // The surfaces give -M_Y: a +Y one within the pitch-up authority, a -Y one within the
   // pitch-down. The other bound, left 0, neither binds the clamp nor flags (tolerance >= 0).
-  SurfaceAuthority a;
-  a.positive_ftlbf = {roll, 0.0, yaw};
-  a.negative_ftlbf = {roll, 0.0, yaw};
-  if (-aero_moment_ftlbf.y() >= 0)
-    a.positive_ftlbf.y() = qsc * at_mach(s.pitch_up_dcm, mach, mach_hint);
-  else
-    a.negative_ftlbf.y() = qsc * at_mach(s.pitch_down_dcm, mach, mach_hint);
-  return surface_trim(a, aero_moment_ftlbf, true, tolerance_ftlbf);
+  const PitchSides pitch = -aero_moment_ftlbf.y() >= 0 ? PitchSides::kUp : PitchSides::kDown;
+  return surface_trim(authority_at(s, ref, q_psf, mach, mach_hint, pitch), aero_moment_ftlbf, true,
+                      tolerance_ftlbf);
 }
 
 SurfaceTrim surface_trim(const SurfaceAuthority& authority,
