@@ -1,7 +1,6 @@
 #include "api/telemetry.h"
 
 #include "core/constants.h"
-#include "core/monitors.h"
 
 namespace lass::api {
 namespace {
@@ -56,7 +55,7 @@ std::vector<TelemetryParameter> build() {
           [](S s) { return s.beta_rad * kDeg; }),
       num("q_alpha_psf_deg", "Dynamic pressure times total angle of attack", "study", "lb/ft^2 deg",
           "q x angle(body X, V_A): the structural load winds raise", "q-alpha", "%.0f",
-          [](S s) { return s.q_psf * total_angle_of_attack(s.alpha_rad, s.beta_rad) * kDeg; }),
+          [](S s) { return s.q_psf * s.total_alpha_rad * kDeg; }),
       num("accel_g", "Acceleration", "pilot", "g", "Non-gravitational acceleration (thrust + aero)",
           "A_B", "%.3f", [](S s) { return s.accel_g; }),
       num("thrust_accel_g", "Thrust acceleration", "study", "g", "Thrust over mass", "EATT", "%.3f",

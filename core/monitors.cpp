@@ -56,14 +56,15 @@ bool LossOfControlMonitor::update(double t_s, const Eigen::Vector3d& body_rates_
   return true;
 }
 
-double total_angle_of_attack(double alpha_rad, double beta_rad) {
-  return std::acos(std::clamp(std::cos(alpha_rad) * std::cos(beta_rad), -1.0, 1.0));
-}
-
 double total_angle_of_attack(const Eigen::Vector3d& air_velocity_body_fps) {
   const double v = air_velocity_body_fps.norm();
   if (!(v > 0)) return 0.0;
   return std::acos(std::clamp(air_velocity_body_fps.x() / v, -1.0, 1.0));
+}
+
+double total_angle_of_attack(const AeroOutput& aero) {
+  const Eigen::Vector3d& vb = aero.air_velocity_body_fps;
+  return total_angle_of_attack(aero.beta_rad == 0.0 ? Eigen::Vector3d(vb.x(), 0.0, vb.z()) : vb);
 }
 
 std::optional<LimitBreach> entry_limit_breach(const OrbiterLimits& l, const EntryLimitInput& in) {

@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 #include <optional>
 
+#include "core/aero.h"
 #include "core/constants.h"
 #include "core/eom.h"
 #include "core/simulation_result.h"
@@ -61,11 +62,14 @@ struct EntryLimitInput {
   double total_alpha_rad = 0;  // angle between body X and the air-relative velocity
   bool powered = false;        // abort engines burning: q-alpha counts
 };
-// acos(cos alpha cos beta): the total angle of attack of body X to the air-relative velocity.
-double total_angle_of_attack(double alpha_rad, double beta_rad);
-// The same angle from the body-axis air velocity, acos(V_x / |V|) (= cos alpha cos beta for
-// alpha = atan2(V_z, V_x), beta = atan2(V_y, hypot(V_x, V_z))), without their cosines; 0 at rest.
+// The total angle of attack, body X to the air-relative velocity, from the body-axis air
+// velocity: acos(V_x / |V|) (= acos(cos alpha cos beta) for alpha = atan2(V_z, V_x),
+// beta = atan2(V_y, hypot(V_x, V_z))), without their cosines; 0 at rest.
 double total_angle_of_attack(const Eigen::Vector3d& air_velocity_body_fps);
+// The angle of one AERO output, its beta rule kept (beta zero at rest: the side velocity it
+// ignored is left out here too). The one form the peaks, the abort limits and the telemetry's
+// q-alpha read, so that a sample never shows more than the peak.
+double total_angle_of_attack(const AeroOutput& aero);
 // The first limit broken, in the order q, heating, normal load, q-alpha; nothing when all hold.
 std::optional<LimitBreach> entry_limit_breach(const OrbiterLimits& limits,
                                               const EntryLimitInput& in);

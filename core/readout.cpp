@@ -7,6 +7,7 @@
 #include "core/abort_targeting.h"
 #include "core/constants.h"
 #include "core/earth.h"
+#include "core/monitors.h"
 #include "core/post_burnout.h"
 
 namespace lass {
@@ -108,6 +109,7 @@ Sample readout_sample(const FlightContext& c, const FlightState& s) {
   x.q_psf = a.q_psf;
   x.alpha_rad = a.alpha_rad;
   x.beta_rad = a.beta_rad;
+  x.total_alpha_rad = total_angle_of_attack(a);
   x.accel_g = s.accel_g;
   x.thrust_accel_g = s.thrust_accel_fps2 / kG0Fps2;
   x.throttle = s.throttle;

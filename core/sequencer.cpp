@@ -336,13 +336,8 @@ class Fun {
   void track_peaks() {
     const AeroOutput& aero = s_.env.aero;
     // Once per cycle, for the abort's limits and the q-alpha under thrust (not needed in a coast).
-    // AERO's beta rule (zero at rest) kept: the side velocity it ignored is left out here too.
-    const Eigen::Vector3d& vb = aero.air_velocity_body_fps;
     const double total_alpha =
-        s_.abort_commanded || s_.engines_on
-            ? total_angle_of_attack(aero.beta_rad == 0.0 ? Eigen::Vector3d(vb.x(), 0.0, vb.z())
-                                                         : vb)
-            : 0.0;
+        s_.abort_commanded || s_.engines_on ? total_angle_of_attack(aero) : 0.0;
     if (s_.abort_commanded) {
       AbortSummary& a = *s_.result.abort;
       EntryLimitInput lim;

@@ -62,6 +62,7 @@ struct Sample {
   double inertial_flight_path_rad = 0, relative_flight_path_rad = 0;
   double lat_rad = 0, lon_rad = 0;  // geocentric latitude, earth-fixed longitude
   double mach = 0, q_psf = 0, alpha_rad = 0, beta_rad = 0;
+  double total_alpha_rad = 0;  // body X to the air-relative velocity (monitors.h): q-alpha's angle
   double accel_g = 0, thrust_accel_g = 0, throttle = 0;
   double weight_lb = 0, fuel_remaining_lb = 0;
   double theta_rad = 0, psi_rad = 0, phi_rad = 0;              // Euler angles (EOM)

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "api/scenario_json.h"
+#include "api/telemetry.h"
 #include "core/earth.h"
 #include "core/sequencer.h"
 
@@ -92,6 +93,28 @@ TEST(NominalLaunch, InsertionConvergesUnderStepHalving) {
   EXPECT_GT(dr[0], dr[1]);
   EXPECT_GT(dr[1], dr[2]);
   EXPECT_LT(dr[2], 200.0);
+}
+
+// The telemetry's q-alpha and the peak are one quantity (core/monitors.h): sampled every minor
+// cycle, the windy launch's largest powered sample is the peak itself, to the last bit, and
+// falls at the peak's time.
+TEST(NominalLaunch, TelemetryQAlphaPeaksAtThePeakQAlpha) {
+  nlohmann::json doc = api::builtin_scenario("nominal-windy");
+  doc["sample_interval_s"] = doc["minor_step_s"];
+  const api::LoadedScenario sc = api::scenario_from_json(doc, "test");
+  const SimulationResult r = simulate(sc.vehicle, sc.scenario);
+  double (*q_alpha)(const Sample&) = nullptr;
+  for (const auto& p : api::telemetry_dictionary())
+    if (p.key == "q_alpha_psf_deg") q_alpha = p.value;
+  ASSERT_NE(q_alpha, nullptr);
+  double largest = 0, at_s = -1;
+  for (const Sample& x : r.samples) {
+    if (x.phase != Phase::kBoost && x.phase != Phase::kOrbiterBurn) continue;  // engines on
+    if (q_alpha(x) > largest) largest = q_alpha(x), at_s = x.t_s;
+  }
+  EXPECT_GT(r.peaks.max_q_alpha_psf_deg, 500.0);  // the wind raises it (docs/montecarlo.md: 2,905)
+  EXPECT_EQ(largest, r.peaks.max_q_alpha_psf_deg);
+  EXPECT_EQ(at_s, r.peaks.max_q_alpha_t_s);
 }
 
 }  // namespace

@@ -253,14 +253,8 @@ TEST(EntryLimits, EachLimitIsBrokenAboveItsValue) {
             "dynamic pressure 797.0 psf above the limit 500.0 psf at 312.0 s");
 }
 
-TEST(EntryLimits, TotalAngleOfAttackCombinesAlphaAndBeta) {
-  EXPECT_NEAR(total_angle_of_attack(30 * kDegToRad, 0), 30 * kDegToRad, 1e-12);
-  EXPECT_NEAR(total_angle_of_attack(0, -20 * kDegToRad), 20 * kDegToRad, 1e-12);
-  EXPECT_NEAR(total_angle_of_attack(139 * kDegToRad, 0), 139 * kDegToRad, 1e-12);
-  EXPECT_GT(total_angle_of_attack(10 * kDegToRad, 10 * kDegToRad), 14 * kDegToRad);
-}
-
-// From the body air velocity: the angle AERO's alpha and beta give, at any attitude, and 0 at rest.
+// From the body air velocity: acos(cos alpha cos beta) of AERO's alpha and beta, at any attitude,
+// and 0 at rest.
 TEST(EntryLimits, TotalAngleOfAttackFromAirVelocityMatchesAlphaAndBeta) {
   const std::vector<Eigen::Vector3d> vs = {{3000, 0, 0},        {3000, 150, -80},  {-500, 20, 900},
                                            {1e-3, 4e-3, -2e-3}, {0, 0, -250},      {12, -7000, 40},
@@ -268,12 +262,23 @@ TEST(EntryLimits, TotalAngleOfAttackFromAirVelocityMatchesAlphaAndBeta) {
   for (const Eigen::Vector3d& v : vs) {
     const double alpha = std::atan2(v.z(), v.x());
     const double beta = std::atan2(v.y(), std::hypot(v.x(), v.z()));
-    EXPECT_NEAR(total_angle_of_attack(v), total_angle_of_attack(alpha, beta), 2e-8)
+    EXPECT_NEAR(total_angle_of_attack(v), std::acos(std::cos(alpha) * std::cos(beta)), 2e-8)
         << v.transpose();
   }
   EXPECT_EQ(total_angle_of_attack(Eigen::Vector3d::Zero()), 0.0);
   EXPECT_NEAR(total_angle_of_attack(Eigen::Vector3d(1000, 0, 1000)), kPi / 4, 1e-15);
   EXPECT_NEAR(total_angle_of_attack(Eigen::Vector3d(-1000, 0, 0)), kPi, 1e-15);
+  EXPECT_NEAR(total_angle_of_attack(Eigen::Vector3d(3000, 0, 3000 * std::tan(0.5))), 0.5, 1e-15);
+}
+
+// An AERO output's angle keeps AERO's beta rule: with beta zero the side velocity is left out.
+TEST(EntryLimits, TotalAngleOfAnAeroOutputKeepsItsBetaRule) {
+  AeroOutput a;
+  a.air_velocity_body_fps = {1000, 1000, 0};
+  a.beta_rad = 0.0;
+  EXPECT_EQ(total_angle_of_attack(a), 0.0);
+  a.beta_rad = kPi / 4;
+  EXPECT_NEAR(total_angle_of_attack(a), kPi / 4, 1e-15);
 }
 
 // A limit broken on the way is a loss even when the terminal state is met, and it outranks
