@@ -239,8 +239,8 @@ Response Routes::get_study(const Call& c) {
 }
 
 // GET /api/studies/{id}/rows?offset&limit: a page of any study's rows, from where they are kept
-// (the row storage for an import in parts, the stored document otherwise, the rows rebuilt for an
-// interrupted study); a queued, running or failed study has none yet. Stored rows are copied as
+// (the row storage for an import in parts or a running study, the stored document otherwise, the
+// rows rebuilt for an interrupted study); a queued or failed study has none. Stored rows are copied as
 // their JSON text: no stored row or document is parsed into objects (a rebuilt one is).
 Response Routes::get_study_rows(const Call& c) {
   const storage::SweepRecord rec = existing_study(c.params[0]);
@@ -249,10 +249,15 @@ Response Routes::get_study_rows(const Call& c) {
   const int limit = query_int(c.target, "limit", kDefaultRowsLimit, 1, kMaxRowsLimit);
   std::vector<std::string> rows;
   std::int64_t total = 0;
-  if (imported_in_parts(rec)) {
+  if (imported_in_parts(rec) || rec.status == "running") {
+    // The row storage: an import's parts, or a running study's rows as they are flown. The
+    // workers fly cases in order but finish them out of it: a page ends at the first row not yet
+    // stored, and `next` resumes there.
     total = store_.sweep_rows_end(rec.id);
-    for (auto& [index, data] : store_.sweep_rows(rec.id, offset, limit))
+    for (auto& [index, data] : store_.sweep_rows(rec.id, offset, limit)) {
+      if (index != offset + static_cast<std::int64_t>(rows.size())) break;
       rows.push_back(std::move(data));
+    }
   } else if (!rec.result_json.empty()) {
     total = store_.document_array_length(rec.id, "$.rows");
     rows = store_.document_array(rec.id, "$.rows", offset, limit);

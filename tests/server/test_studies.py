@@ -127,6 +127,29 @@ def test_a_long_study_reports_progress_and_can_be_cancelled(server):
     check(server.post("/api/studies/999/cancel"), "/api/studies/{id}/cancel", "POST", 404)
 
 
+def test_a_running_studys_rows_page_as_they_are_flown(server):
+    sid = check(server.post("/api/studies", LONG), "/api/studies", "POST", 202)["id"]
+    wait_study(server, sid, moving)
+    page, deadline = None, time.time() + 60
+    while time.time() < deadline:
+        page = check(server.get(f"/api/studies/{sid}/rows", params={"limit": "50"}),
+                     "/api/studies/{id}/rows", "GET", 200)
+        if page["rows"]:
+            break
+        time.sleep(0.2)
+    assert server.get(f"/api/studies/{sid}").json()["status"] == "running"
+    rows = page["rows"]
+    # The first rows, in order and without a gap; the page ends where the stored rows do.
+    assert 0 < len(rows) <= 50 and [r["case"] for r in rows] == list(range(len(rows)))
+    assert 0 < page["rows_total"] < LONG_CASES
+    if page["next"] is not None:
+        assert page["next"].endswith(f"?offset={len(rows)}&limit=50")
+    check(server.post(f"/api/studies/{sid}/cancel"), "/api/studies/{id}/cancel", "POST", 202)
+    doc = wait_study(server, sid, lambda d: d["status"] in ENDED, timeout=60)
+    # What the running study's page gave is what the stopped study's document holds.
+    assert doc["status"] == "cancelled" and doc["document"]["rows"][:len(rows)] == rows
+
+
 def test_a_queued_study_is_cancelled_without_running(server):
     first = check(server.post("/api/studies", LONG), "/api/studies", "POST", 202)["id"]
     second = check(server.post("/api/studies", LONG), "/api/studies", "POST", 202)["id"]
