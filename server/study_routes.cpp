@@ -240,8 +240,8 @@ Response Routes::get_study(const Call& c) {
 
 // GET /api/studies/{id}/rows?offset&limit: a page of any study's rows, from where they are kept
 // (the row storage for an import in parts or a running study, the stored document otherwise, the
-// rows rebuilt for an interrupted study); a queued or failed study has none. Stored rows are copied as
-// their JSON text: no stored row or document is parsed into objects (a rebuilt one is).
+// rows rebuilt for an interrupted study); a queued or failed study has none. Stored rows are copied
+// as their JSON text: no stored row or document is parsed into objects (a rebuilt one is).
 Response Routes::get_study_rows(const Call& c) {
   const storage::SweepRecord rec = existing_study(c.params[0]);
   only_query(c.target, {"offset", "limit"});
