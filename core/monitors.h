@@ -68,7 +68,7 @@ struct EntryLimitInput {
 double total_angle_of_attack(const Eigen::Vector3d& air_velocity_body_fps);
 // The angle of one AERO output, its beta rule kept (beta zero at rest: the side velocity it
 // ignored is left out here too). The one form the peaks, the abort limits and the telemetry's
-// q-alpha read, so that a sample never shows more than the peak.
+// q-alpha read, so that a sample flown at the peak's time shows the peak to the last bit.
 double total_angle_of_attack(const AeroOutput& aero);
 // The first limit broken, in the order q, heating, normal load, q-alpha; nothing when all hold.
 std::optional<LimitBreach> entry_limit_breach(const OrbiterLimits& limits,

@@ -243,32 +243,43 @@ Response Routes::get_study(const Call& c) {
 // rows rebuilt for an interrupted study); a queued or failed study has none. Stored rows are copied
 // as their JSON text: no stored row or document is parsed into objects (a rebuilt one is).
 Response Routes::get_study_rows(const Call& c) {
-  const storage::SweepRecord rec = existing_study(c.params[0]);
+  storage::SweepRecord rec = existing_study(c.params[0]);
   only_query(c.target, {"offset", "limit"});
   const int offset = query_int(c.target, "offset", 0, 0, std::numeric_limits<int>::max());
   const int limit = query_int(c.target, "limit", kDefaultRowsLimit, 1, kMaxRowsLimit);
   std::vector<std::string> rows;
   std::int64_t total = 0;
-  if (imported_in_parts(rec) || rec.status == "running") {
-    // The row storage: an import's parts, or a running study's rows as they are flown. The
-    // workers fly cases in order but finish them out of it: a page ends at the first row not yet
-    // stored, and `next` resumes there.
-    total = store_.sweep_rows_end(rec.id);
-    for (auto& [index, data] : store_.sweep_rows(rec.id, offset, limit)) {
-      if (index != offset + static_cast<std::int64_t>(rows.size())) break;
-      rows.push_back(std::move(data));
+  const auto read_page = [&](const storage::SweepRecord& r) {
+    rows.clear();
+    total = 0;
+    if (imported_in_parts(r) || r.status == "running") {
+      // The row storage: an import's parts, or a running study's rows as they are flown. The
+      // workers fly cases in order but finish them out of it: a page ends at the first row not
+      // yet stored, and `next` resumes there.
+      total = store_.sweep_rows_end(r.id);
+      for (auto& [index, data] : store_.sweep_rows(r.id, offset, limit)) {
+        if (index != offset + static_cast<std::int64_t>(rows.size())) break;
+        rows.push_back(std::move(data));
+      }
+    } else if (!r.result_json.empty()) {
+      total = store_.document_array_length(r.id, "$.rows");
+      rows = store_.document_array(r.id, "$.rows", offset, limit);
+    } else if (r.status == "interrupted" && r.started_at.size()) {
+      const json partial = partial_study_document(r);  // bounded: a study flown here
+      if (partial.is_object()) {
+        const json& all = partial["rows"];
+        total = static_cast<std::int64_t>(all.size());
+        for (std::int64_t i = offset; i < std::min<std::int64_t>(total, offset + limit); ++i)
+          rows.push_back(all[static_cast<std::size_t>(i)].dump());
+      }
     }
-  } else if (!rec.result_json.empty()) {
-    total = store_.document_array_length(rec.id, "$.rows");
-    rows = store_.document_array(rec.id, "$.rows", offset, limit);
-  } else if (rec.status == "interrupted" && rec.started_at.size()) {
-    const json partial = partial_study_document(rec);  // bounded: a study flown here
-    if (partial.is_object()) {
-      const json& all = partial["rows"];
-      total = static_cast<std::int64_t>(all.size());
-      for (std::int64_t i = offset; i < std::min<std::int64_t>(total, offset + limit); ++i)
-        rows.push_back(all[static_cast<std::size_t>(i)].dump());
-    }
+  };
+  read_page(rec);
+  // A study that ended between reading its record and its rows has moved them into its document
+  // (the terminal update deletes the row storage): read them from where they are now.
+  if (rec.status == "running" && total == 0) {
+    rec = existing_study(c.params[0]);
+    if (rec.status != "running") read_page(rec);
   }
   const std::int64_t end = offset + static_cast<std::int64_t>(rows.size());
   const std::string self = "/api/studies/" + std::to_string(rec.id) + "/rows";
