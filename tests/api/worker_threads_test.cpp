@@ -7,6 +7,7 @@
 
 #include <atomic>
 #include <stdexcept>
+#include <thread>
 
 namespace {
 
@@ -19,14 +20,13 @@ TEST(WorkerThreads, EveryThreadRunsTheWork) {
 }
 
 TEST(WorkerThreads, TheFirstExceptionReachesTheCallerAfterAllFinished) {
-  std::atomic<int> finished{0}, saw_failed{0};
+  std::atomic<int> saw_failed{0};
   std::atomic<bool> thrown{false};
   auto work = [&](const std::atomic<bool>& failed) {
     if (!thrown.exchange(true)) throw std::runtime_error("case 7: no orbiter ignition");
     // The others wait for the failure to be visible, then stop, as a batch loop does.
     while (!failed) std::this_thread::yield();
     ++saw_failed;
-    ++finished;
   };
   try {
     run_on_threads(3, work);
@@ -34,8 +34,7 @@ TEST(WorkerThreads, TheFirstExceptionReachesTheCallerAfterAllFinished) {
   } catch (const std::runtime_error& e) {
     EXPECT_STREQ(e.what(), "case 7: no orbiter ignition");
   }
-  EXPECT_EQ(finished, 2);
-  EXPECT_EQ(saw_failed, 2);
+  EXPECT_EQ(saw_failed, 2);  // both others ran to the end after the failure
 }
 
 }  // namespace
