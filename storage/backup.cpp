@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <thread>
 
 namespace lass::storage {
@@ -69,18 +70,13 @@ void refuse_unless_valid(const std::string& src, const std::string& dst, bool fo
 }
 
 std::int64_t count_runs(sqlite3* db, const std::string& path) {
-  sqlite3_stmt* st = nullptr;
-  if (sqlite3_prepare_v2(db, "SELECT COUNT(*) FROM runs", -1, &st, nullptr) != SQLITE_OK) {
-    const std::string msg = sqlite3_errmsg(db);
-    sqlite3_finalize(st);
-    throw StorageError(path + " is not a LASS archive: " + msg);
+  std::optional<Statement> st;
+  try {
+    st.emplace(db, "SELECT COUNT(*) FROM runs");
+  } catch (const StorageError&) {
+    throw StorageError(path + " is not a LASS archive: " + sqlite3_errmsg(db));
   }
-  std::int64_t n = 0;
-  if (sqlite3_step(st) == SQLITE_ROW) n = sqlite3_column_int64(st, 0);
-  while (sqlite3_step(st) == SQLITE_ROW) {
-  }
-  sqlite3_finalize(st);
-  return n;
+  return st->step() ? st->int_at(0) : 0;
 }
 
 void exec(sqlite3* db, const char* sql, const std::string& what) {
@@ -92,24 +88,22 @@ void exec(sqlite3* db, const char* sql, const std::string& what) {
 
 std::string integrity_check_file(const std::string& path) {
   auto db = open_existing(path);
-  sqlite3_stmt* st = nullptr;
-  if (sqlite3_prepare_v2(db.get(), "PRAGMA integrity_check", -1, &st, nullptr) != SQLITE_OK) {
-    const std::string msg = sqlite3_errmsg(db.get());
-    sqlite3_finalize(st);
-    return msg;  // not a database at all: that is the finding
+  std::optional<Statement> st;
+  try {
+    st.emplace(db.get(), "PRAGMA integrity_check");
+  } catch (const StorageError&) {
+    return sqlite3_errmsg(db.get());  // not a database at all: that is the finding
   }
   std::string out;
-  int rc;
-  while ((rc = sqlite3_step(st)) == SQLITE_ROW) {
-    if (!out.empty()) out.push_back('\n');
-    const auto* text = sqlite3_column_text(st, 0);
-    out.append(text ? reinterpret_cast<const char*>(text) : "");
-  }
-  if (rc != SQLITE_DONE) {  // a page too damaged to walk: SQLite's error is the finding
+  try {
+    while (st->step()) {
+      if (!out.empty()) out.push_back('\n');
+      out.append(st->text_at(0));
+    }
+  } catch (const StorageError&) {  // a page too damaged to walk: SQLite's error is the finding
     if (!out.empty()) out.push_back('\n');
     out.append(sqlite3_errmsg(db.get()));
   }
-  sqlite3_finalize(st);
   return out;
 }
 
@@ -160,11 +154,8 @@ BackupSummary backup_archive(const std::string& src, const std::string& dst,
       if (step_rc != SQLITE_DONE)
         throw StorageError("backup of " + src + " stopped: " + sqlite3_errstr(step_rc), step_rc);
       source.exec("COMMIT");
-      sqlite3_stmt* st = nullptr;
-      if (sqlite3_prepare_v2(copy.get(), "PRAGMA page_size", -1, &st, nullptr) == SQLITE_OK &&
-          sqlite3_step(st) == SQLITE_ROW)
-        out.page_size_bytes = sqlite3_column_int64(st, 0);
-      sqlite3_finalize(st);
+      Statement page_size(copy.get(), "PRAGMA page_size");
+      if (page_size.step()) out.page_size_bytes = page_size.int_at(0);
     }
     out.integrity = integrity_check_file(tmp);
     if (out.integrity != "ok")

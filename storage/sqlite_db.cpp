@@ -39,7 +39,7 @@ Connection::Connection(const std::string& path, bool read_only) {
 }
 
 Connection::~Connection() {
-  for (auto& [sql, st] : cache_) delete st;
+  cache_.clear();  // every statement finalized before the close (else it fails, leaking)
   sqlite3_close(db_);
 }
 
@@ -54,7 +54,7 @@ void Connection::exec(const std::string& sql) {
 
 Statement& Connection::prepare(const char* sql, const std::vector<Value>& args) {
   auto it = cache_.find(std::string_view(sql));  // no std::string built on the hot path
-  if (it == cache_.end()) it = cache_.emplace(sql, new Statement(db_, sql)).first;
+  if (it == cache_.end()) it = cache_.emplace(sql, std::make_unique<Statement>(db_, sql)).first;
   it->second->bind(args);
   return *it->second;
 }

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <map>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -44,7 +45,7 @@ class Connection {
 
  private:
   sqlite3* db_ = nullptr;
-  std::map<std::string, Statement*, std::less<>> cache_;
+  std::map<std::string, std::unique_ptr<Statement>, std::less<>> cache_;
 };
 
 class Statement {

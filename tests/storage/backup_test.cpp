@@ -193,5 +193,32 @@ TEST_F(Backup, IntegrityCheckFindsADamagedFile) {
   EXPECT_NE(integrity_check_file(path("src.db")), "ok");
 }
 
+// A file that is no archive is refused by name, and nothing is left at the destination: an
+// SQLite database without the runs table, and a text file SQLite cannot read at all (whose
+// integrity check reports SQLite's finding rather than "ok").
+TEST_F(Backup, RefusesAFileThatIsNoArchive) {
+  {
+    sqlite3* db = nullptr;
+    ASSERT_EQ(sqlite3_open(path("other.db").c_str(), &db), SQLITE_OK);
+    ASSERT_EQ(sqlite3_exec(db, "CREATE TABLE t(x)", nullptr, nullptr, nullptr), SQLITE_OK);
+    sqlite3_close(db);
+  }
+  std::ofstream(path("notes.txt")) << std::string(8192, 'x');
+  for (const char* name : {"other.db", "notes.txt"}) {
+    try {
+      backup_archive(path(name), path("copy.db"), {});
+      ADD_FAILURE() << name << " was copied";
+    } catch (const StorageError& e) {
+      EXPECT_NE(std::string(e.what()).find(path(name) + " is not a LASS archive: "),
+                std::string::npos)
+          << e.what();
+    }
+    EXPECT_FALSE(fs::exists(path("copy.db"))) << name;
+  }
+  const std::string finding = integrity_check_file(path("notes.txt"));
+  EXPECT_NE(finding, "ok");
+  EXPECT_NE(finding.find("not a database"), std::string::npos) << finding;
+}
+
 }  // namespace
 }  // namespace lass::storage
