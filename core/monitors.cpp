@@ -67,6 +67,15 @@ double total_angle_of_attack(const AeroOutput& aero) {
   return total_angle_of_attack(aero.beta_rad == 0.0 ? Eigen::Vector3d(vb.x(), 0.0, vb.z()) : vb);
 }
 
+double q_alpha_bound_psf_deg(const AeroOutput& aero) {
+  const Eigen::Vector3d& vb = aero.air_velocity_body_fps;
+  const double v = (aero.beta_rad == 0.0 ? Eigen::Vector3d(vb.x(), 0.0, vb.z()) : vb).norm();
+  if (!(v > 0)) return 0.0;
+  const double c = std::clamp(vb.x() / v, -1.0, 1.0);
+  // 1e-9 over: the bound's own rounding never puts it below the arc cosine's.
+  return aero.q_psf * kPi * std::sqrt((1.0 - c) / 2.0) * kRadToDeg * (1.0 + 1e-9);
+}
+
 std::optional<LimitBreach> entry_limit_breach(const OrbiterLimits& l, const EntryLimitInput& in) {
   auto breach = [&](const char* name, double v, double limit) -> std::optional<LimitBreach> {
     if (v > limit) return LimitBreach{name, v, limit, in.t_s};

@@ -70,6 +70,10 @@ double total_angle_of_attack(const Eigen::Vector3d& air_velocity_body_fps);
 // ignored is left out here too). The one form the peaks, the abort limits and the telemetry's
 // q-alpha read, so that a sample flown at the peak's time shows the peak to the last bit.
 double total_angle_of_attack(const AeroOutput& aero);
+// An upper bound of q times that angle, psf*deg, without the arc cosine: with c = V_x / |V|,
+// acos c = 2 asin(sqrt((1 - c) / 2)) <= pi sqrt((1 - c) / 2), since asin x <= pi x / 2 on
+// [0, 1]. The peaks and the limits need the angle only where this bound reaches them.
+double q_alpha_bound_psf_deg(const AeroOutput& aero);
 // The first limit broken, in the order q, heating, normal load, q-alpha; nothing when all hold.
 std::optional<LimitBreach> entry_limit_breach(const OrbiterLimits& limits,
                                               const EntryLimitInput& in);

@@ -335,9 +335,12 @@ class Fun {
 
   void track_peaks() {
     const AeroOutput& aero = s_.env.aero;
-    // Once per cycle, for the abort's limits and the q-alpha under thrust (not needed in a coast).
+    // Once per cycle, for the q-alpha under thrust (the peaks and the limits; unused in a coast),
+    // and only where its bound reaches what they watch: below it, 0 changes nothing either.
     const double total_alpha =
-        s_.abort_commanded || s_.engines_on ? total_angle_of_attack(aero) : 0.0;
+        s_.engines_on && q_alpha_bound_psf_deg(aero) > q_alpha_watched_psf_deg()
+            ? total_angle_of_attack(aero)
+            : 0.0;
     if (s_.abort_commanded) {
       AbortSummary& a = *s_.result.abort;
       EntryLimitInput lim;
@@ -385,6 +388,21 @@ class Fun {
         pk.max_attitude_error_after_eguidance_rad =
             std::max(pk.max_attitude_error_after_eguidance_rad, err);
     }
+  }
+
+  // The least q-alpha under thrust that would move a peak or break a limit (track_peaks).
+  double q_alpha_watched_psf_deg() const {
+    double watched = s_.result.peaks.max_q_alpha_psf_deg;
+    const double limit = s_.cfg->max_q_alpha_psf_deg;
+    if (limit > 0 && !s_.abort_commanded && !s_.result.structural_breach)
+      watched = std::min(watched, limit);
+    if (s_.abort_commanded && s_.phase == Phase::kAbortBurn) {
+      const AbortSummary& a = *s_.result.abort;
+      watched = std::min(watched, a.max_q_alpha_psf_deg);
+      if (!a.limit_broken)
+        watched = std::min(watched, c_.vehicle->orbiter_limits.max_q_alpha_psf_deg);
+    }
+    return watched;
   }
 
   // q-alpha under thrust: the peak, and the configuration's structural limit before an abort.

@@ -281,6 +281,28 @@ TEST(EntryLimits, TotalAngleOfAnAeroOutputKeepsItsBetaRule) {
   EXPECT_NEAR(total_angle_of_attack(a), kPi / 4, 1e-15);
 }
 
+// The bound that spares the arc cosine is never below q times the angle, also where it is
+// tight (the air from behind, alpha = pi), and stays within pi / 2 of it for small angles.
+TEST(EntryLimits, QAlphaBoundIsNeverBelowQAlpha) {
+  AeroOutput a;
+  a.q_psf = 650.0;
+  a.beta_rad = 0.1;  // the side velocity counts
+  for (int i = 0; i <= 3600; ++i) {
+    const double t = kPi * i / 3600;  // the angle of the air velocity from body X
+    for (double side : {0.0, 0.3, 1.0}) {
+      a.air_velocity_body_fps =
+          Eigen::Vector3d(std::cos(t), side * std::sin(t), std::sin(t)) * (1000.0 + i);
+      const double q_alpha = a.q_psf * total_angle_of_attack(a) * kRadToDeg;
+      ASSERT_GE(q_alpha_bound_psf_deg(a), q_alpha) << t << " " << side;
+      if (t > 0 && t < 0.2) ASSERT_LT(q_alpha_bound_psf_deg(a), 1.5709 * q_alpha);
+    }
+  }
+  a.air_velocity_body_fps = {-2000, 0, 0};
+  EXPECT_GE(q_alpha_bound_psf_deg(a), a.q_psf * 180.0);
+  a.air_velocity_body_fps = Eigen::Vector3d::Zero();
+  EXPECT_EQ(q_alpha_bound_psf_deg(a), 0.0);
+}
+
 // A limit broken on the way is a loss even when the terminal state is met, and it outranks
 // how the run ended; the terminal weight above the landing weight is a loss too.
 TEST(AbortOutcome, LimitsAndLandingWeightDecideBeforeTheWindow) {
