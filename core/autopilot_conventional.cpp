@@ -107,8 +107,10 @@ AutopilotOutput ConventionalAutopilot::step(const Configuration& config, const A
     rate_e[k] = in.body_rates_rad_s[k] - desired_rate_[k];
   }
 
+  const EngineThrusts thrusts = engine_thrusts(config.engines, in);
+  const std::span<const double> thrust_lbf = thrusts.span();
   double total = 0;
-  for (double t : in.thrust_per_engine_lbf) total += t;
+  for (double t : thrust_lbf) total += t;
   if (total < p_.min_thrust_lbf) {
     out.thrust_below_min = true;
     return out;
@@ -129,8 +131,7 @@ AutopilotOutput ConventionalAutopilot::step(const Configuration& config, const A
   const double a0 = p_.trim_gain * trim_;
 
   const ConventionalGainRow g = gains_.at(in.time_s);
-  const ThrustThroughCg bias =
-      thrust_through_cg(config.engines, in.thrust_per_engine_lbf, in.mass.cg_ft);
+  const ThrustThroughCg bias = thrust_through_cg(config.engines, thrust_lbf, in.mass.cg_ft);
   const double pitch = bias.pitch_rad + a0 + g.pitch_attitude * theta_ep + g.pitch_rate * rate_e[1];
   const double yaw = bias.yaw_rad + g.yaw_attitude * theta_e[2] + g.yaw_rate * rate_e[2];
   const double roll = g.roll_attitude * theta_e[0] + g.roll_rate * rate_e[0];
@@ -139,13 +140,13 @@ AutopilotOutput ConventionalAutopilot::step(const Configuration& config, const A
   // - a2R theta-dot_ER (one sign flipped); the consistent differential form is
   // delta_P1 = pitch + roll, delta_P2 = pitch - roll (engine 1 at +y), extended to 12 engines by
   // the side of the X-Z plane each engine is on (roll_sign); delta_Y(i) = yaw for all.
-  if (const int lone = lone_running_engine(in.thrust_per_engine_lbf); lone >= 0) {
+  if (const int lone = lone_running_engine(thrust_lbf); lone >= 0) {
     // A lone engine (the other out): its gimbals fly pitch and yaw (the bias through the CG
     // includes its offset); roll goes to the RCS as the moment the differential would have made
     // on two engines, -2 T |y| sin(delta_R), less the roll the lone engine's gimbals couple in.
     const std::size_t u = static_cast<std::size_t>(lone);
     const Eigen::Vector3d at = config.engines.positions_ft[u];
-    const double t = in.thrust_per_engine_lbf[u];
+    const double t = thrust_lbf[u];
     out.pitch_gimbal_rad[u] = std::clamp(pitch, -stop, stop);
     out.yaw_gimbal_rad[u] = std::clamp(yaw, -stop, stop);
     out.pitch_gimbal_saturated = std::abs(pitch) > stop;

@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <optional>
 
 #include "core/propulsion.h"
 
@@ -237,34 +238,29 @@ void IdealAutopilot::step(const Configuration& config, const AutopilotInput& in,
     return;
   }
 
-  // The engines' sums from the configuration's groups when given (core/gimbal.h).
-  const bool grouped = in.engine_groups && in.engine_groups->count == config.engines.count();
+  if (out.too_many_engines) return;  // no gimbal model: angles zero
+  // The engines by their roll-sign groups (core/gimbal.h): the sequencer's, else formed here.
+  std::optional<EngineGroups> formed;
+  const EngineGroups& groups =
+      in.engine_groups ? *in.engine_groups
+                       : formed.emplace(engine_groups(config.engines, in.engine_factor));
   // 5.7.3.1: total thrust below T_MIN, gimbals zero.
-  double total = 0;
-  if (grouped)
-    total = in.engine_thrust_lbf * in.engine_groups->running;
-  else
-    for (double t : in.thrust_per_engine_lbf) total += t;
-  if (total < p_.min_thrust_lbf) {
+  if (in.engine_thrust_lbf * groups.running < p_.min_thrust_lbf) {
     out.thrust_below_min = true;
     return;
   }
   const Eigen::Vector3d moment = out.commanded_moment_ftlbf + untrimmed;
   // (T > 0 here: an engine runs exactly when its factor is positive.)
-  const int lone = grouped ? in.engine_groups->lone : lone_running_engine(in.thrust_per_engine_lbf);
-  if (lone >= 0) {
-    one_engine_left(config.engines, lone, in.thrust_per_engine_lbf[static_cast<std::size_t>(lone)],
-                    in.mass.cg_ft, moment, out);
+  if (groups.lone >= 0) {
+    const double thrust_lbf =
+        in.engine_thrust_lbf * in.engine_factor[static_cast<std::size_t>(groups.lone)];
+    one_engine_left(config.engines, groups.lone, thrust_lbf, in.mass.cg_ft, moment, out);
     return;
   }
   const GimbalAngles* start = gimbal_start_ ? &*gimbal_start_ : nullptr;
-  const GimbalSolution g =
-      grouped ? solve_gimbals(config.engines, *in.engine_groups, in.engine_thrust_lbf,
-                              in.mass.cg_ft, moment, p_.gimbal, start)
-              : solve_gimbals(config.engines, in.thrust_per_engine_lbf, in.mass.cg_ft, moment,
-                              p_.gimbal, start);
+  const GimbalSolution g = solve_gimbals(config.engines, groups, in.engine_thrust_lbf,
+                                         in.mass.cg_ft, moment, p_.gimbal, start);
   gimbal_start_ = g.common();
-  out.too_many_engines = g.too_many_engines;
   out.pitch_gimbal_rad = g.pitch_rad;
   out.yaw_gimbal_rad = g.yaw_rad;
   out.pitch_gimbal_saturated = g.pitch_saturated;

@@ -23,15 +23,17 @@ struct AutopilotInput {
   EulerAngles attitude;  // theta_E, psi_E, phi_E from EOM
   EulerAngles command;   // theta_G, psi_G, phi_G from guidance (read when J = 1)
   Eigen::Vector3d body_rates_rad_s = Eigen::Vector3d::Zero();  // p, q, r from EOM
-  MassPoint mass;                                 // CG and inertias at the current mass (FAT)
-  std::span<const double> thrust_per_engine_lbf;  // T_i from EOM, engines.count() entries
-  // Optional: the configuration's engine_groups (core/gimbal.h) with thrust_per_engine_lbf[i] ==
-  // engine_thrust_lbf * P_E(i): the gimbal model then takes the groups' sums.
+  MassPoint mass;  // CG and inertias at the current mass (FAT)
+  // Each engine's thrust T_i = engine_thrust_lbf * P_E(i) (5.7.3.1), given by its two factors
+  // (engine_thrusts below forms the T_i).
+  double engine_thrust_lbf = 0;           // ATENG * EPT: one running engine of factor 1
+  std::span<const double> engine_factor;  // P_E(i), engines.count() entries; empty: all 1
+  // Optional: engine_groups(engines, engine_factor) (core/gimbal.h), kept by the sequencer from
+  // one change of the factors to the next; the ideal autopilot forms them when absent.
   const EngineGroups* engine_groups = nullptr;
-  double engine_thrust_lbf = 0;  // ATENG * EPT, one running engine of factor 1
-  bool engines_on = false;       // I_ES
-  bool separated = false;        // I_SEP
-  double pressure_psf = 0;       // ambient pressure P (ATMOS3)
+  bool engines_on = false;  // I_ES
+  bool separated = false;   // I_SEP
+  double pressure_psf = 0;  // ambient pressure P (ATMOS3)
   // For the aerosurface trim: the static aerodynamic moment about the CG (AERO's M_AB without
   // the damping terms), body, ft*lbf, and the dynamic pressure and Mach it was formed at.
   Eigen::Vector3d aero_moment_ftlbf = Eigen::Vector3d::Zero();
@@ -45,6 +47,15 @@ struct AutopilotInput {
 // Euler-angle difference to - from, each component wrapped to [-pi, pi] so that a command of
 // +179.5 deg against an attitude of -179.5 deg is a 1 deg error (5.8.1's quadrant transition).
 EulerAngles wrapped_difference(const EulerAngles& to, const EulerAngles& from);
+
+// The input's T_i in engine order: engines.count() of them, at most kMaxEngines (a factor
+// missing from a short span counts as 0).
+struct EngineThrusts {
+  std::array<double, kMaxEngines> lbf{};
+  std::size_t count = 0;
+  std::span<const double> span() const { return {lbf.data(), count}; }
+};
+EngineThrusts engine_thrusts(const EngineSet& engines, const AutopilotInput& in);
 
 struct AutopilotOutput;
 // Both autopilots: the configuration's aerosurfaces trim the input's static aero moment;

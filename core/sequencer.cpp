@@ -302,13 +302,6 @@ class Fun {
     // without summing the engines' forces and moments, which are not needed here.
     const double per_engine_lbf =
         s_.engines_on ? engine_thrust_lbf(s_.cfg->engines, s_.env.atmosphere.pressure_psf) : 0.0;
-    // T_i = ATENG * EPT * P_E(i); only the count() entries the input's span shows are filled.
-    const double thrust_lbf = per_engine_lbf * s_.throttle;
-    const std::size_t n = static_cast<std::size_t>(s_.cfg->engines.count());
-    std::array<double, kMaxEngines> per_engine;
-    const std::span<const double> factor = engine_factors(s_);
-    for (std::size_t k = 0; k < n; ++k)
-      per_engine[k] = factor.empty() ? thrust_lbf : thrust_lbf * factor[k];
     AutopilotInput in;
     in.pass = pass;
     in.time_s = s_.t;
@@ -316,9 +309,9 @@ class Fun {
     in.command = s_.cmd.attitude;
     in.body_rates_rad_s = s_.body.body_rates_rad_s;
     in.mass = s_.env.mass;
-    in.thrust_per_engine_lbf = std::span<const double>(per_engine.data(), n);
+    in.engine_thrust_lbf = per_engine_lbf * s_.throttle;  // T_i = ATENG * EPT * P_E(i)
+    in.engine_factor = engine_factors(s_);
     in.engine_groups = &s_.engine_groups;
-    in.engine_thrust_lbf = thrust_lbf;
     in.engines_on = s_.engines_on;
     in.separated = s_.phase != Phase::kBoost && s_.phase != Phase::kStaging;
     in.pressure_psf = s_.env.atmosphere.pressure_psf;

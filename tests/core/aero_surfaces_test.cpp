@@ -180,8 +180,7 @@ TEST(AeroSurfaces, ConventionalAutopilotTrimsToo) {
   const Eigen::Vector3d m = static_moment(o, 10, 0, 0.9, 300, dry_cg_ft() + 15);
   AutopilotInput in = engines_off_input(o, 300, 0.9, m);
   in.engines_on = true;
-  std::vector<double> thrust(2, 800000.0);
-  in.thrust_per_engine_lbf = thrust;
+  in.engine_thrust_lbf = 800000.0;  // both engines
   const AutopilotOutput out = ConventionalAutopilot().step(o, in);
   const SurfaceTrim t = surface_trim(surface_authority(o.surfaces, o.aero.reference, 300, 0.9), m,
                                      true, trim_tolerance_ftlbf(o.aero.reference, 300));

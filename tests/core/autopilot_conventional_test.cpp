@@ -31,12 +31,11 @@ Configuration pair(double thrust_vac = 500000) {
 
 struct Rig {
   Configuration cfg = pair();
-  std::vector<double> thrust = std::vector<double>(2, 500000.0);
   AutopilotInput in;
   Rig() {
     in.mass.cg_ft = Eigen::Vector3d(80, 0, 0);
     in.mass.iyy = 4e7;
-    in.thrust_per_engine_lbf = thrust;
+    in.engine_thrust_lbf = 500000.0;  // both engines
     in.engines_on = true;
   }
 };
@@ -180,8 +179,7 @@ TEST(ConventionalAutopilot, BiasPointsTheThrustThroughTheCg) {
   AutopilotInput in;
   in.mass = c.mass.at(120000);
   const double p = 1000;
-  const std::vector<double> t(12, engine_thrust_lbf(c.engines, p));
-  in.thrust_per_engine_lbf = t;
+  in.engine_thrust_lbf = engine_thrust_lbf(c.engines, p);  // 12 running engines
   in.engines_on = true;
   ConventionalAutopilot ap;
   const AutopilotOutput out = ap.step(c, in);

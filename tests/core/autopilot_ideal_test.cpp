@@ -287,8 +287,7 @@ TEST(IdealAutopilot, EnginesOnGimbalsGiveTheCommandedMoment) {
   in.command = {1 * kDeg, 1 * kDeg, 1 * kDeg};
   in.mass = c.mass.at(120000);
   const double p = 800;
-  const std::vector<double> t(12, engine_thrust_lbf(c.engines, p));
-  in.thrust_per_engine_lbf = t;
+  in.engine_thrust_lbf = engine_thrust_lbf(c.engines, p);  // 12 running engines
   in.engines_on = true;
   in.pressure_psf = p;
   IdealAutopilot ap;
@@ -306,8 +305,7 @@ TEST(IdealAutopilot, EnginesOnGimbalsGiveTheCommandedMoment) {
   EXPECT_GT(m.y(), 0);
 
   // Thrust below T_MIN: gimbals zero, flagged.
-  const std::vector<double> low(12, 50.0);
-  in.thrust_per_engine_lbf = low;
+  in.engine_thrust_lbf = 50.0;
   IdealAutopilot ap2;
   const AutopilotOutput o2 = ap2.step(c, in);
   EXPECT_TRUE(o2.thrust_below_min);
