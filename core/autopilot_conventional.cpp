@@ -166,6 +166,7 @@ AutopilotOutput ConventionalAutopilot::step(const Configuration& config, const A
     out.pitch_gimbal_saturated = out.pitch_gimbal_saturated || std::abs(dp) > stop;
   }
   out.yaw_gimbal_saturated = std::abs(yaw) > stop;
+  out.gimbals_by_group = true;  // pitch +/- roll by roll_sign, one yaw
   return out;
 }
 

@@ -263,6 +263,7 @@ void IdealAutopilot::step(const Configuration& config, const AutopilotInput& in,
   gimbal_start_ = g.common();
   out.pitch_gimbal_rad = g.pitch_rad;
   out.yaw_gimbal_rad = g.yaw_rad;
+  out.gimbals_by_group = true;  // limit_per_engine: bP + s bR of the engine's group, bY
   out.pitch_gimbal_saturated = g.pitch_saturated;
   out.yaw_gimbal_saturated = g.yaw_saturated;
   out.moment_unreachable = g.moment_unreachable;

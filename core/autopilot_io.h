@@ -95,6 +95,10 @@ struct AutopilotOutput {
   std::array<bool, 3> trim_saturated{};      // aero moment beyond the surfaces' authority (X, Y, Z)
   std::array<bool, 3> error_limited{};       // AUTOP2's 2 / 2.5 deg error limit bound (X, Y, Z)
   bool too_many_engines = false;             // configuration has more than kMaxEngines engines
+  // Every engine's pair of angles is that of its roll-sign group (core/gimbal.h): both
+  // autopilots' solutions for two or more engines, whose angles differ only by roll_sign. The
+  // thrust sum then takes the groups' pairs without comparing every engine's (EngineCommand).
+  bool gimbals_by_group = false;
 
   std::span<const double> pitch_gimbals() const {
     return {pitch_gimbal_rad.data(), static_cast<std::size_t>(engine_count)};

@@ -79,6 +79,7 @@ ThrustSum unlimited_thrust(const FlightState& s, const Environment& en) {
   cmd.throttle = 1.0;
   cmd.engine_factor = engine_factors(s);
   cmd.groups = &s.engine_groups;
+  cmd.by_group = s.ap.gimbals_by_group;
   return total_thrust(s.cfg->engines, en.atmosphere.pressure_psf, en.mass.cg_ft, cmd);
 }
 

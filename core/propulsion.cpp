@@ -46,10 +46,23 @@ class DirectionSums {
   double yaw_ = NAN, sy_ = 0, cy_ = 1;
 };
 
+// Whether each engine has the gimbal pair of its group's first engine.
+bool pairs_by_group(const EngineGroups& groups, std::span<const double> pitch,
+                    std::span<const double> yaw) {
+  for (std::size_t i = 0; i < pitch.size(); ++i) {
+    const std::size_t first =
+        static_cast<std::size_t>(groups.first[static_cast<std::size_t>(groups.group[i])]);
+    if (!(pitch[i] == pitch[first] && yaw[i] == yaw[first])) return false;
+  }
+  return true;
+}
+
 // The thrust sums from the roll-sign groups (core/gimbal.h) when each group's engines share one
-// gimbal pair (that of its first engine); false, nothing added, when some engine differs.
+// gimbal pair (that of its first engine: `known`, or checked here); false, nothing added, when
+// some engine differs.
 bool grouped_sum(const EngineGroups& groups, std::span<const double> pitch,
-                 std::span<const double> yaw, DirectionSums& directions, ThrustSum& sum) {
+                 std::span<const double> yaw, bool known, DirectionSums& directions,
+                 ThrustSum& sum) {
   const std::size_t n = pitch.size();  // the engines' count (and yaw's)
   if (static_cast<std::size_t>(groups.count) != n) return false;
   std::array<double, 3> group_pitch{}, group_yaw{};
@@ -58,10 +71,8 @@ bool grouped_sum(const EngineGroups& groups, std::span<const double> pitch,
     group_pitch[k] = pitch[static_cast<std::size_t>(groups.first[k])];
     group_yaw[k] = yaw[static_cast<std::size_t>(groups.first[k])];
   }
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::size_t k = static_cast<std::size_t>(groups.group[i]);
-    if (!(pitch[i] == group_pitch[k] && yaw[i] == group_yaw[k])) return false;
-  }
+  assert(!known || pairs_by_group(groups, pitch, yaw));
+  if (!known && !pairs_by_group(groups, pitch, yaw)) return false;
   const double t = sum.thrust_per_engine_lbf;
   for (std::size_t k = 0; k < 3; ++k) {
     if (groups.first[k] < 0) continue;
@@ -160,7 +171,8 @@ ThrustSum total_thrust(const EngineSet& engines, double pressure_psf, const Eige
                                 factor = command.engine_factor;
   const bool full = pitch.size() >= n && yaw.size() >= n && (all_running || factor.size() >= n);
   if (full && command.groups &&
-      grouped_sum(*command.groups, pitch.first(n), yaw.first(n), directions, sum)) {
+      grouped_sum(*command.groups, pitch.first(n), yaw.first(n), command.by_group, directions,
+                  sum)) {
     sum.mass_flow_slug_s = engines.mass_flow_slug_s() * command.throttle * command.groups->running;
     return sum;
   }

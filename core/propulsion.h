@@ -39,6 +39,9 @@ struct EngineCommand {
   // the same gimbal pair (as the autopilots command), the sums come from the groups' weighted
   // positions instead of engine by engine.
   const EngineGroups* groups = nullptr;
+  // With groups: every engine's pair is known to be its group's (AutopilotOutput::
+  // gimbals_by_group), so the groups' first engines give them without checking each engine.
+  bool by_group = false;
 };
 
 // Sum over all engines. Linear in EngineCommand::throttle.
