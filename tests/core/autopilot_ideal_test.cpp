@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "api/vehicle_json.h"
+#include "core/autopilot_conventional.h"
 #include "core/constants.h"
 #include "core/propulsion.h"
 
@@ -311,6 +312,53 @@ TEST(IdealAutopilot, EnginesOnGimbalsGiveTheCommandedMoment) {
   EXPECT_TRUE(o2.thrust_below_min);
   for (double g : o2.pitch_gimbals()) EXPECT_EQ(g, 0);
   EXPECT_EQ(o2.rcs_torque_ftlbf, Eigen::Vector3d::Zero());
+}
+
+// Both autopilots say when every engine's gimbal pair is its roll-sign group's (here with a roll
+// differential: two pitch angles at least), and the thrust sum that takes the groups' pairs on
+// their word is the checked one to the bit; a lone engine (the other out) is no group solution.
+TEST(Autopilots, SayWhenTheirGimbalsAreByGroup) {
+  const Vehicle v = api::load_builtin_vehicle();
+  const Configuration& c = v.mated;
+  AutopilotInput in;
+  in.command = {1 * kDeg, 1 * kDeg, 1 * kDeg};
+  in.mass = c.mass.at(120000);
+  const double p = 800;
+  in.engine_thrust_lbf = engine_thrust_lbf(c.engines, p);
+  in.engines_on = true;
+  in.pressure_psf = p;
+  const EngineGroups groups = engine_groups(c.engines);
+  IdealAutopilot ideal;
+  ConventionalAutopilot conventional;
+  for (const AutopilotOutput& out : {ideal.step(c, in), conventional.step(c, in)}) {
+    ASSERT_TRUE(out.gimbals_by_group);
+    const auto pitch = out.pitch_gimbals();
+    ASSERT_EQ(pitch.size(), 12u);
+    for (std::size_t i = 0; i < 12; ++i) {
+      const auto first =
+          static_cast<std::size_t>(groups.first[static_cast<std::size_t>(groups.group[i])]);
+      EXPECT_EQ(pitch[i], pitch[first]) << i;
+      EXPECT_EQ(out.yaw_gimbals()[i], out.yaw_gimbals()[0]) << i;
+    }
+    EXPECT_NE(*std::min_element(pitch.begin(), pitch.end()),
+              *std::max_element(pitch.begin(), pitch.end()));
+    EngineCommand cmd;
+    cmd.pitch_gimbal_rad = pitch;
+    cmd.yaw_gimbal_rad = out.yaw_gimbals();
+    cmd.groups = &groups;
+    const ThrustSum checked = total_thrust(c.engines, p, in.mass.cg_ft, cmd);
+    cmd.by_group = true;
+    const ThrustSum trusted = total_thrust(c.engines, p, in.mass.cg_ft, cmd);
+    EXPECT_EQ(trusted.force_body_lbf, checked.force_body_lbf);
+    EXPECT_EQ(trusted.moment_body_ftlbf, checked.moment_body_ftlbf);
+  }
+  const Configuration& o = v.orbiter;
+  const std::vector<double> one_out = {0.0, 1.0};
+  in.engine_factor = one_out;
+  in.engine_thrust_lbf = engine_thrust_lbf(o.engines, 0.0);
+  in.mass = o.mass.at(8000);
+  EXPECT_FALSE(IdealAutopilot().step(o, in).gimbals_by_group);
+  EXPECT_FALSE(ConventionalAutopilot().step(o, in).gimbals_by_group);
 }
 
 }  // namespace
