@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <memory>
 #include <optional>
 
 #include "core/propulsion.h"
@@ -137,7 +138,9 @@ AutopilotOutput IdealAutopilot::step(const Configuration& config, const Autopilo
 
 void IdealAutopilot::step(const Configuration& config, const AutopilotInput& in,
                           AutopilotOutput& out) {
-  out = AutopilotOutput{};
+  // A new output in place: assigning a temporary would build it and then copy it over.
+  std::destroy_at(&out);
+  std::construct_at(&out);
   const int ij = ((in.pass - 1) % 5 + 5) % 5;  // J = 1..5 -> 0..4
   const int prev = (ij + 4) % 5;               // IJ + 4 on the first pass, IJ - 1 after
   const bool first = ij == 0;
