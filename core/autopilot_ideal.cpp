@@ -242,11 +242,12 @@ void IdealAutopilot::step(const Configuration& config, const AutopilotInput& in,
   }
 
   if (out.too_many_engines) return;  // no gimbal model: angles zero
-  // The engines by their roll-sign groups (core/gimbal.h): the sequencer's, else formed here.
+  // The engines by their roll-sign groups (core/gimbal.h): the sequencer's, else (none given,
+  // or another configuration's) formed here.
+  const bool given = in.engine_groups && in.engine_groups->count == config.engines.count();
   std::optional<EngineGroups> formed;
   const EngineGroups& groups =
-      in.engine_groups ? *in.engine_groups
-                       : formed.emplace(engine_groups(config.engines, in.engine_factor));
+      given ? *in.engine_groups : formed.emplace(engine_groups(config.engines, in.engine_factor));
   // 5.7.3.1: total thrust below T_MIN, gimbals zero.
   if (in.engine_thrust_lbf * groups.running < p_.min_thrust_lbf) {
     out.thrust_below_min = true;

@@ -29,7 +29,8 @@ struct AutopilotInput {
   double engine_thrust_lbf = 0;           // ATENG * EPT: one running engine of factor 1
   std::span<const double> engine_factor;  // P_E(i), engines.count() entries; empty: all 1
   // Optional: engine_groups(engines, engine_factor) (core/gimbal.h), kept by the sequencer from
-  // one change of the factors to the next; the ideal autopilot forms them when absent.
+  // one change of the factors to the next; the ideal autopilot forms them when absent (or when
+  // they count another configuration's engines).
   const EngineGroups* engine_groups = nullptr;
   bool engines_on = false;  // I_ES
   bool separated = false;   // I_SEP
