@@ -1,7 +1,9 @@
 #include "api/fields.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <string_view>
 
 namespace lass::api {
 
@@ -9,11 +11,15 @@ using nlohmann::json;
 
 namespace {
 
-std::vector<std::string> split(const std::string& path) {
-  std::vector<std::string> out;
-  std::string part;
-  std::istringstream in(path);
-  while (std::getline(in, part, '/')) out.push_back(part);
+// The keys of a field path ("launch/azimuth_deg") between its '/': none for "", no empty last
+// key after a final '/'. Views into `path`: every scenario read walks ~200 of them.
+std::vector<std::string_view> split(std::string_view path) {
+  std::vector<std::string_view> out;
+  for (std::size_t at = 0; at < path.size();) {
+    const std::size_t end = std::min(path.find('/', at), path.size());
+    out.push_back(path.substr(at, end - at));
+    at = end + 1;
+  }
   return out;
 }
 
@@ -228,11 +234,12 @@ json with_defaults(const json& doc, const std::vector<FieldSpec>& fields) {
     json* node = &out;
     bool ok = true;
     for (std::size_t i = 0; i + 1 < keys.size() && ok; ++i) {
-      if (!node->contains(keys[i])) (*node)[keys[i]] = json::object();
-      node = &(*node)[keys[i]];
+      const std::string key(keys[i]);
+      if (!node->contains(key)) (*node)[key] = json::object();
+      node = &(*node)[key];
       ok = node->is_object();
     }
-    if (ok && !node->contains(keys.back())) (*node)[keys.back()] = *f.default_value;
+    if (ok && !node->contains(keys.back())) (*node)[std::string(keys.back())] = *f.default_value;
   }
   return out;
 }
@@ -244,7 +251,8 @@ json json_schema(const std::vector<FieldSpec>& fields, bool outputs, const std::
                {"additionalProperties", false},
                {"properties", json::object()}};
   for (const auto& f : fields) {
-    const auto keys = split(f.path);
+    const auto parts = split(f.path);
+    const std::vector<std::string> keys(parts.begin(), parts.end());
     json* parent = &root;
     for (std::size_t i = 0; i + 1 < keys.size(); ++i)
       parent = &object_node((*parent)["properties"], keys[i]);
