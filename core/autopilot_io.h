@@ -54,7 +54,8 @@ EulerAngles wrapped_difference(const EulerAngles& to, const EulerAngles& from);
 struct EngineThrusts {
   std::array<double, kMaxEngines> lbf{};
   std::size_t count = 0;
-  std::span<const double> span() const { return {lbf.data(), count}; }
+  std::span<const double> span() const& { return {lbf.data(), count}; }
+  std::span<const double> span() const&& = delete;  // would outlive its array
 };
 EngineThrusts engine_thrusts(const EngineSet& engines, const AutopilotInput& in);
 

@@ -40,6 +40,25 @@ struct Rig {
   }
 };
 
+// The input gives each engine's thrust once, as ATENG * EPT and the factors P_E(i): the T_i
+// are their products in engine order (all ATENG * EPT without factors; a factor a short span
+// lacks counts as 0).
+TEST(ConventionalAutopilot, EngineThrustsAreTheThrustTimesEachFactor) {
+  const Rig rig;
+  AutopilotInput in = rig.in;
+  const EngineThrusts all = engine_thrusts(rig.cfg.engines, in);
+  ASSERT_EQ(all.span().size(), 2u);
+  EXPECT_EQ(all.lbf[0], 500000.0);
+  EXPECT_EQ(all.lbf[1], 500000.0);
+  const std::vector<double> factors = {0.0, 0.5};
+  in.engine_factor = factors;
+  const EngineThrusts one_out = engine_thrusts(rig.cfg.engines, in);
+  EXPECT_EQ(one_out.lbf[0], 0.0);
+  EXPECT_EQ(one_out.lbf[1], 250000.0);
+  in.engine_factor = std::span<const double>(factors).first(1);
+  EXPECT_EQ(engine_thrusts(rig.cfg.engines, in).lbf[1], 0.0);
+}
+
 TEST(ConventionalGains, TableXXAtItsRowsAndBetween) {
   const ConventionalGainTable g;
   const ConventionalGainRow r0 = g.at(0);
