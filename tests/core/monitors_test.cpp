@@ -294,7 +294,9 @@ TEST(EntryLimits, QAlphaBoundIsNeverBelowQAlpha) {
           Eigen::Vector3d(std::cos(t), side * std::sin(t), std::sin(t)) * (1000.0 + i);
       const double q_alpha = a.q_psf * total_angle_of_attack(a) * kRadToDeg;
       ASSERT_GE(q_alpha_bound_psf_deg(a), q_alpha) << t << " " << side;
-      if (t > 0 && t < 0.2) ASSERT_LT(q_alpha_bound_psf_deg(a), 1.5709 * q_alpha);
+      if (t > 0 && t < 0.2) {
+        ASSERT_LT(q_alpha_bound_psf_deg(a), 1.5709 * q_alpha);
+      }
     }
   }
   a.air_velocity_body_fps = {-2000, 0, 0};
