@@ -62,16 +62,26 @@ double total_angle_of_attack(const Eigen::Vector3d& air_velocity_body_fps) {
   return std::acos(std::clamp(air_velocity_body_fps.x() / v, -1.0, 1.0));
 }
 
-double total_angle_of_attack(const AeroOutput& aero) {
+namespace {
+
+// The body-axis air velocity as AERO judged it: with beta zero, without the side velocity it
+// ignored (both q-alpha forms below read this one).
+Eigen::Vector3d aero_air_velocity_body_fps(const AeroOutput& aero) {
   const Eigen::Vector3d& vb = aero.air_velocity_body_fps;
-  return total_angle_of_attack(aero.beta_rad == 0.0 ? Eigen::Vector3d(vb.x(), 0.0, vb.z()) : vb);
+  return aero.beta_rad == 0.0 ? Eigen::Vector3d(vb.x(), 0.0, vb.z()) : vb;
+}
+
+}  // namespace
+
+double total_angle_of_attack(const AeroOutput& aero) {
+  return total_angle_of_attack(aero_air_velocity_body_fps(aero));
 }
 
 double q_alpha_bound_psf_deg(const AeroOutput& aero) {
-  const Eigen::Vector3d& vb = aero.air_velocity_body_fps;
-  const double v = (aero.beta_rad == 0.0 ? Eigen::Vector3d(vb.x(), 0.0, vb.z()) : vb).norm();
+  const Eigen::Vector3d va = aero_air_velocity_body_fps(aero);
+  const double v = va.norm();
   if (!(v > 0)) return 0.0;
-  const double c = std::clamp(vb.x() / v, -1.0, 1.0);
+  const double c = std::clamp(va.x() / v, -1.0, 1.0);
   // 1e-9 over: the bound's own rounding never puts it below the arc cosine's.
   return aero.q_psf * kPi * std::sqrt((1.0 - c) / 2.0) * kRadToDeg * (1.0 + 1e-9);
 }

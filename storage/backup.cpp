@@ -7,6 +7,7 @@
 #include <memory>
 #include <optional>
 #include <thread>
+#include <utility>
 
 namespace lass::storage {
 
@@ -69,13 +70,18 @@ void refuse_unless_valid(const std::string& src, const std::string& dst, bool fo
     throw BackupRefused("--to " + dst + ": no such folder " + parent.string());
 }
 
-std::int64_t count_runs(sqlite3* db, const std::string& path) {
-  std::optional<Statement> st;
+// The statement, or none when SQLite cannot prepare it (its reason then in sqlite3_errmsg).
+std::optional<Statement> prepared(sqlite3* db, const char* sql) {
   try {
-    st.emplace(db, "SELECT COUNT(*) FROM runs");
+    return std::optional<Statement>(std::in_place, db, sql);
   } catch (const StorageError&) {
-    throw StorageError(path + " is not a LASS archive: " + sqlite3_errmsg(db));
+    return std::nullopt;
   }
+}
+
+std::int64_t count_runs(sqlite3* db, const std::string& path) {
+  auto st = prepared(db, "SELECT COUNT(*) FROM runs");
+  if (!st) throw StorageError(path + " is not a LASS archive: " + sqlite3_errmsg(db));
   return st->step() ? st->int_at(0) : 0;
 }
 
@@ -88,12 +94,8 @@ void exec(sqlite3* db, const char* sql, const std::string& what) {
 
 std::string integrity_check_file(const std::string& path) {
   auto db = open_existing(path);
-  std::optional<Statement> st;
-  try {
-    st.emplace(db.get(), "PRAGMA integrity_check");
-  } catch (const StorageError&) {
-    return sqlite3_errmsg(db.get());  // not a database at all: that is the finding
-  }
+  auto st = prepared(db.get(), "PRAGMA integrity_check");
+  if (!st) return sqlite3_errmsg(db.get());  // not a database at all: that is the finding
   std::string out;
   try {
     while (st->step()) {
