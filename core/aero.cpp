@@ -42,6 +42,12 @@ double heating_rate_btu_ft2_s(double density_ratio, double airspeed_fps) {
   return 17600.0 * std::sqrt(std::max(density_ratio, 0.0)) * std::pow(airspeed_fps / 26000.0, 3.15);
 }
 
+double heating_rate_bound_btu_ft2_s(double density_ratio, double airspeed_fps) {
+  const double x = airspeed_fps / 26000.0;
+  return 17600.0 * std::sqrt(std::max(density_ratio, 0.0)) * (x * x * x * std::max(1.0, x)) *
+         (1.0 + 1e-9);
+}
+
 AeroOutput aero(const AeroInput& in, const AtmosphereSample& atmosphere, const AeroTables& tables,
                 const MassPoint& cg) {
   AeroOutput o;
@@ -53,6 +59,9 @@ void aero(const AeroInput& in, const AtmosphereSample& atmosphere, const AeroTab
           const MassPoint& cg, AeroOutput& o) {
   o.altitude_ft = in.altitude_ft;
   o.pressure_psf = atmosphere.pressure_psf;
+  o.density_ratio = atmosphere.density_ratio;
+  o.position_platform_ft = in.position_platform_ft;
+  o.velocity_platform_fps = in.velocity_platform_fps;
   const Eigen::Vector3d& r = in.position_platform_ft;
   const Eigen::Vector3d& v = in.velocity_platform_fps;
 
@@ -61,15 +70,6 @@ void aero(const AeroInput& in, const AtmosphereSample& atmosphere, const AeroTab
   // less the wind V_W (calm: zero, and x - 0 == x, so a calm run is the windless one).
   o.air_velocity_platform_fps = v - in.earth_rate_platform_rad_s.cross(r) - in.wind_platform_fps;
   const Eigen::Vector3d& va = o.air_velocity_platform_fps;
-
-  // Thrust-plane frame, 5.5.2: U_XTP = UNIT(R_P), U_YTP = UNIT(V_P x R_P), U_ZTP = U_XTP x U_YTP.
-  const double rn = r.norm();
-  const Eigen::Vector3d u_x = rn > 0 ? Eigen::Vector3d(r / rn) : Eigen::Vector3d::Zero();
-  const Eigen::Vector3d u_z = downrange_axis(r, u_x, v, va);
-  o.altitude_rate_fps = v.dot(u_x);
-  o.downrange_rate_fps = v.dot(u_z);
-  o.air_altitude_rate_fps = va.dot(u_x);
-  o.air_downrange_rate_fps = va.dot(u_z);
 
   // Body air velocity, alpha and beta.
   o.air_velocity_body_fps = in.body_from_platform * va;
@@ -113,8 +113,15 @@ void aero(const AeroInput& in, const AtmosphereSample& atmosphere, const AeroTab
   o.static_moment_body_ftlbf =
       o.moment_body_ftlbf - qs * Eigen::Vector3d(c.cl_rate * ref.span_ft, c.cm_rate * ref.chord_ft,
                                                  c.cn_rate * ref.span_ft);
+}
 
-  o.heating_btu_ft2_s = heating_rate_btu_ft2_s(atmosphere.density_ratio, o.airspeed_fps);
+ThrustPlaneRates AeroOutput::thrust_plane_rates() const {
+  const Eigen::Vector3d &r = position_platform_ft, &v = velocity_platform_fps,
+                        &va = air_velocity_platform_fps;
+  const double rn = r.norm();
+  const Eigen::Vector3d u_x = rn > 0 ? Eigen::Vector3d(r / rn) : Eigen::Vector3d::Zero();
+  const Eigen::Vector3d u_z = downrange_axis(r, u_x, v, va);
+  return {v.dot(u_x), v.dot(u_z), va.dot(u_x), va.dot(u_z)};
 }
 
 }  // namespace lass

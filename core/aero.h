@@ -67,19 +67,42 @@ void aero_coefficients(const AeroTables& tables, double alpha_deg, double beta_d
                        const Eigen::Vector3d& body_rates_rad_s, double airspeed_fps,
                        Table2D::Hint& hint, AeroCoefficients& c);
 
-struct AeroOutput {
-  double altitude_ft = 0;             // the caller's altitude, passed through
-  double pressure_psf = 0;            // the atmosphere's pressure, passed through
-  double altitude_rate_fps = 0;       // h-dot = V_P . U_XTP
-  double downrange_rate_fps = 0;      // z-dot = V_P . U_ZTP (>= 0)
-  double air_altitude_rate_fps = 0;   // V_A . U_XTP
-  double air_downrange_rate_fps = 0;  // V_A . U_ZTP
-  // gamma, inertial, and gamma_R, of the air-relative velocity: formed when read (the samples
-  // and PBC read them; AERO runs every minor cycle).
-  double flight_path_angle_rad() const { return std::atan2(altitude_rate_fps, downrange_rate_fps); }
+// Stagnation-point heating rate, BTU/ft^2/s (5.5.2): 17600 sqrt(rho/rho_SL) (V/26000)^3.15,
+// zero below 10 ft/s.
+double heating_rate_btu_ft2_s(double density_ratio, double airspeed_fps);
+// An upper bound on it without the power: (V/26000)^3.15 <= x^3 max(1, x), x = V/26000 (and a
+// 1e-9 margin over both forms' rounding). Where it is below what is watched, the rate is too.
+double heating_rate_bound_btu_ft2_s(double density_ratio, double airspeed_fps);
+
+// The thrust-plane frame of 5.5.2, U_XTP = UNIT(R_P), U_YTP = UNIT(V_P x R_P), U_ZTP = U_XTP x
+// U_YTP, and the velocities along it.
+struct ThrustPlaneRates {
+  double altitude_fps = 0;       // h-dot = V_P . U_XTP
+  double downrange_fps = 0;      // z-dot = V_P . U_ZTP (>= 0)
+  double air_altitude_fps = 0;   // V_A . U_XTP
+  double air_downrange_fps = 0;  // V_A . U_ZTP
+  // gamma, inertial, and gamma_R, of the air-relative velocity.
+  double flight_path_angle_rad() const { return std::atan2(altitude_fps, downrange_fps); }
   double flight_path_angle_rel_rad() const {
-    return std::atan2(air_altitude_rate_fps, air_downrange_rate_fps);
+    return std::atan2(air_altitude_fps, air_downrange_fps);
   }
+};
+
+struct AeroOutput {
+  double altitude_ft = 0;    // the caller's altitude, passed through
+  double pressure_psf = 0;   // the atmosphere's pressure, passed through
+  double density_ratio = 0;  // the atmosphere's rho / rho_SL, passed through
+  Eigen::Vector3d position_platform_ft = Eigen::Vector3d::Zero();   // R_P, passed through
+  Eigen::Vector3d velocity_platform_fps = Eigen::Vector3d::Zero();  // V_P, passed through
+  // The thrust-plane rates and the heating rate are formed when read (guidance at 1 Hz, the
+  // samples, PBC and the peaks when they could move): AERO runs every minor cycle.
+  ThrustPlaneRates thrust_plane_rates() const;
+  double altitude_rate_fps() const { return thrust_plane_rates().altitude_fps; }
+  double flight_path_angle_rad() const { return thrust_plane_rates().flight_path_angle_rad(); }
+  double flight_path_angle_rel_rad() const {
+    return thrust_plane_rates().flight_path_angle_rel_rad();
+  }
+  double heating_btu_ft2_s() const { return heating_rate_btu_ft2_s(density_ratio, airspeed_fps); }
   Eigen::Vector3d air_velocity_platform_fps = Eigen::Vector3d::Zero();  // V_A
   Eigen::Vector3d air_velocity_body_fps = Eigen::Vector3d::Zero();      // V_AB = C_bp V_A
   double airspeed_fps = 0;                                              // V_AB4
@@ -91,7 +114,6 @@ struct AeroOutput {
   Eigen::Vector3d moment_body_ftlbf = Eigen::Vector3d::Zero();  // M_AB about the CG
   // M_AB without the rate-damping terms: the static moment the aerosurfaces trim.
   Eigen::Vector3d static_moment_body_ftlbf = Eigen::Vector3d::Zero();
-  double heating_btu_ft2_s = 0;  // Q-dot, 1 ft nose radius
   AeroCoefficients coefficients;
 };
 
@@ -102,9 +124,5 @@ AeroOutput aero(const AeroInput& in, const AtmosphereSample& atmosphere, const A
 // cycle's environment takes it without a copy.
 void aero(const AeroInput& in, const AtmosphereSample& atmosphere, const AeroTables& tables,
           const MassPoint& cg, AeroOutput& o);
-
-// Stagnation-point heating rate, BTU/ft^2/s (5.5.2): 17600 sqrt(rho/rho_SL) (V/26000)^3.15,
-// zero below 10 ft/s.
-double heating_rate_btu_ft2_s(double density_ratio, double airspeed_fps);
 
 }  // namespace lass

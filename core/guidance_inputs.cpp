@@ -82,7 +82,7 @@ AbortGuidanceInput abort_guidance_input(const FlightContext& c, const FlightStat
   ai.v_air_p_fps = aero.air_velocity_platform_fps;
   if (c.sc.abort.max_q_psf > 0.0 && burning && aero.airspeed_fps > 0.0) {
     const Eigen::Vector3d u = aero.air_velocity_platform_fps / aero.airspeed_fps;
-    ai.climb_rate_fps = aero.altitude_rate_fps;
+    ai.climb_rate_fps = aero.altitude_rate_fps();
     ai.scale_height_ft = density_scale_height_ft(s.env.altitude_ft);
     ai.drag_accel_fps2 = -(s.env.body_to_platform * aero.force_body_lbf).dot(u) / s.mass_slug;
     ai.gravity_along_fps2 = c.gravity.at(s.body.position_ft).dot(u);

@@ -96,11 +96,12 @@ Sample readout_sample(const FlightContext& c, const FlightState& s) {
   x.phase = s.phase;
   const AeroOutput& a = s.env.aero;
   x.altitude_ft = s.env.altitude_ft;
-  x.altitude_rate_fps = a.altitude_rate_fps;
+  const ThrustPlaneRates rates = a.thrust_plane_rates();
+  x.altitude_rate_fps = rates.altitude_fps;
   x.inertial_velocity_fps = s.body.velocity_fps.norm();
   x.relative_velocity_fps = a.airspeed_fps;
-  x.inertial_flight_path_rad = a.flight_path_angle_rad();
-  x.relative_flight_path_rad = a.flight_path_angle_rel_rad();
+  x.inertial_flight_path_rad = rates.flight_path_angle_rad();
+  x.relative_flight_path_rad = rates.flight_path_angle_rel_rad();
   const GeocentricPosition g = geocentric_from_inertial(c.init.tip.transpose() * s.body.position_ft,
                                                         c.sc.earth.rotation_rad_s, s.t);
   x.lat_rad = g.latitude_rad;
@@ -130,13 +131,13 @@ Sample readout_sample(const FlightContext& c, const FlightState& s) {
   x.pitch_gimbal_rad = s.ap.engine_count > 0 ? s.ap.pitch_gimbal_rad[0] : 0.0;
   x.yaw_gimbal_rad = s.ap.engine_count > 0 ? s.ap.yaw_gimbal_rad[0] : 0.0;
   x.tgo_s = s.cmd.t_go_s;
-  x.heating_btu_ft2_s = a.heating_btu_ft2_s;
+  x.heating_btu_ft2_s = a.heating_btu_ft2_s();
   x.range_from_pad_nmi = range_from_pad_nmi(c, s);
   const Eigen::Vector3d site = site_platform(c, s.t);  // once: the range and the heading
   x.range_to_site_nmi = surface_range_nmi(c, site, s.body.position_ft);
-  const DisplayAngles d = display_angles(s.body.position_ft, a.air_velocity_platform_fps,
-                                         c.init.w_ep, platform_to_body(s.body.euler), site,
-                                         a.flight_path_angle_rel_rad(), a.beta_rad);
+  const DisplayAngles d =
+      display_angles(s.body.position_ft, a.air_velocity_platform_fps, c.init.w_ep,
+                     platform_to_body(s.body.euler), site, x.relative_flight_path_rad, a.beta_rad);
   x.compass_heading_rad = d.compass_heading_rad;
   x.range_heading_rad = d.range_heading_rad;
   x.bank_rad = d.bank_rad;

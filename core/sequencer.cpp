@@ -334,12 +334,18 @@ class Fun {
         s_.engines_on && q_alpha_bound_psf_deg(aero) > q_alpha_watched_psf_deg()
             ? total_angle_of_attack(aero)
             : 0.0;
+    // The heating rate's power the same way: where its bound is below every peak and limit
+    // watched, the rate moves none of them, and 0 does not either.
+    const double heating =
+        heating_rate_bound_btu_ft2_s(aero.density_ratio, aero.airspeed_fps) > heating_watched()
+            ? aero.heating_btu_ft2_s()
+            : 0.0;
     if (s_.abort_commanded) {
       AbortSummary& a = *s_.result.abort;
       EntryLimitInput lim;
       lim.t_s = s_.t;
       lim.q_psf = aero.q_psf;
-      lim.heating_btu_ft2_s = aero.heating_btu_ft2_s;
+      lim.heating_btu_ft2_s = heating;
       lim.normal_load_g = normal_load_g();
       lim.total_alpha_rad = total_alpha;
       lim.powered = s_.engines_on && s_.phase == Phase::kAbortBurn;
@@ -355,7 +361,7 @@ class Fun {
       a.max_accel_g = std::max(a.max_accel_g, s_.accel_g);
       if (aero.q_psf > kAlphaPeakMinQPsf)
         a.max_alpha_rad = std::max(a.max_alpha_rad, std::abs(aero.alpha_rad));
-      a.max_heating_btu_ft2_s = std::max(a.max_heating_btu_ft2_s, aero.heating_btu_ft2_s);
+      a.max_heating_btu_ft2_s = std::max(a.max_heating_btu_ft2_s, heating);
     }
     Peaks& pk = s_.result.peaks;
     if (aero.q_psf > pk.max_q_psf) {
@@ -370,7 +376,7 @@ class Fun {
     if (aero.q_psf > kAlphaPeakMinQPsf)
       pk.max_alpha_rad = std::max(pk.max_alpha_rad, std::abs(aero.alpha_rad));
     if (s_.engines_on) track_q_alpha(aero.q_psf * total_alpha * kRadToDeg);
-    pk.max_heating_btu_ft2_s = std::max(pk.max_heating_btu_ft2_s, aero.heating_btu_ft2_s);
+    pk.max_heating_btu_ft2_s = std::max(pk.max_heating_btu_ft2_s, heating);
     // Attitude errors under E-guidance, powered flight: the peak of the transients that follow a
     // commanded step (the switch at GTPPCO, orbiter ignition), and the largest error once the
     // autopilot has settled (kSettleS after each step).
@@ -381,6 +387,18 @@ class Fun {
         pk.max_attitude_error_after_eguidance_rad =
             std::max(pk.max_attitude_error_after_eguidance_rad, err);
     }
+  }
+
+  // The least heating rate that would move a peak or break a limit (track_peaks).
+  double heating_watched() const {
+    double watched = s_.result.peaks.max_heating_btu_ft2_s;
+    if (s_.abort_commanded) {
+      const AbortSummary& a = *s_.result.abort;
+      watched = std::min(watched, a.max_heating_btu_ft2_s);
+      if (!a.limit_broken)
+        watched = std::min(watched, c_.vehicle->orbiter_limits.max_heating_rate_btu_ft2_s);
+    }
+    return watched;
   }
 
   // The least q-alpha under thrust that would move a peak or break a limit (track_peaks).

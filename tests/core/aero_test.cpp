@@ -160,13 +160,13 @@ TEST(Aero, InertialFlightPathAngle) {
   in.position_platform_ft = kUp;
   in.velocity_platform_fps = Eigen::Vector3d(500, 0, 500 * std::sqrt(3.0));
   AeroOutput o = aero(in, simple_air(), t, MassPoint{});
-  EXPECT_NEAR(o.altitude_rate_fps, 500, 1e-9);
-  EXPECT_NEAR(o.downrange_rate_fps, 866.0254038, 1e-6);
+  EXPECT_NEAR(o.altitude_rate_fps(), 500, 1e-9);
+  EXPECT_NEAR(o.thrust_plane_rates().downrange_fps, 866.0254038, 1e-6);
   EXPECT_NEAR(o.flight_path_angle_rad() * kRadToDeg, 30.0, 1e-9);
   // A cross-range component is part of the horizontal (downrange) speed in the thrust plane.
   in.velocity_platform_fps = Eigen::Vector3d(500, 300, 800);
   o = aero(in, simple_air(), t, MassPoint{});
-  EXPECT_NEAR(o.downrange_rate_fps, std::hypot(300.0, 800.0), 1e-9);
+  EXPECT_NEAR(o.thrust_plane_rates().downrange_fps, std::hypot(300.0, 800.0), 1e-9);
   EXPECT_NEAR(o.flight_path_angle_rad(), std::atan2(500.0, std::hypot(300.0, 800.0)), 1e-12);
   // Straight up, and at rest: defined, not NaN.
   in.velocity_platform_fps = Eigen::Vector3d(100, 0, 0);
@@ -307,7 +307,49 @@ TEST(Aero, StagnationHeatingRate) {
   const AeroTables t = test_tables();
   const AtmosphereSample air{1.0, 1e-4 * kSeaLevelDensitySlugFt3, 1000, 1e-4};
   const AeroOutput o = aero(level_flight(pitched_up(0), 13000), air, t, MassPoint{});
-  EXPECT_NEAR(o.heating_btu_ft2_s, 19.827510, 1e-6);
+  EXPECT_NEAR(o.heating_btu_ft2_s(), 19.827510, 1e-6);
+}
+
+// track_peaks skips the power where this bound is below every peak and limit it watches: it must
+// never be below the rate, also where it is tightest (V = 26000 ft/s, x = 1), and must be a
+// usable bound (within 4 % of the rate there).
+TEST(Aero, HeatingBoundIsNeverBelowTheRate) {
+  int tight = 0;
+  for (double ratio : {0.0, 1e-9, 2.6e-4, 0.011, 1.0, 1.3}) {
+    for (double v = 0; v <= 40000; v += 7.3) {
+      const double rate = heating_rate_btu_ft2_s(ratio, v);
+      const double bound = heating_rate_bound_btu_ft2_s(ratio, v);
+      ASSERT_GE(bound, rate) << "density ratio " << ratio << ", " << v << " ft/s";
+    }
+    for (double v = 26000 - 1e-6; v <= 26000 + 1e-6; v += 1e-8) {
+      const double rate = heating_rate_btu_ft2_s(ratio, v);
+      const double bound = heating_rate_bound_btu_ft2_s(ratio, v);
+      ASSERT_GE(bound, rate) << "density ratio " << ratio << ", " << v << " ft/s";
+      if (rate > 0 && bound <= rate * (1 + 2e-9)) ++tight;
+    }
+  }
+  EXPECT_GT(tight, 0) << "the bound reaches the rate where the two forms meet";
+  EXPECT_LT(heating_rate_bound_btu_ft2_s(1e-4, 24000), 1.04 * heating_rate_btu_ft2_s(1e-4, 24000));
+}
+
+// The thrust-plane rates are formed when read from what AERO passes through: the same as the
+// frame of 5.5.2 written out.
+TEST(Aero, ThrustPlaneRatesFromThePassedThroughState) {
+  const AeroTables t = test_tables();
+  const AtmosphereSample air{1.0, 1e-4 * kSeaLevelDensitySlugFt3, 1000, 1e-4};
+  AeroInput in = level_flight(pitched_up(0), 13000);
+  in.velocity_platform_fps = Eigen::Vector3d(500, 300, 800);
+  const AeroOutput o = aero(in, air, t, MassPoint{});
+  const Eigen::Vector3d& r = in.position_platform_ft;
+  const Eigen::Vector3d u_x = r.normalized();
+  const Eigen::Vector3d u_z = u_x.cross(in.velocity_platform_fps.cross(r).normalized());
+  const ThrustPlaneRates rates = o.thrust_plane_rates();
+  EXPECT_NEAR(rates.altitude_fps, in.velocity_platform_fps.dot(u_x), 1e-9);
+  EXPECT_NEAR(rates.downrange_fps, in.velocity_platform_fps.dot(u_z), 1e-9);
+  EXPECT_NEAR(rates.air_altitude_fps, o.air_velocity_platform_fps.dot(u_x), 1e-9);
+  EXPECT_NEAR(rates.air_downrange_fps, o.air_velocity_platform_fps.dot(u_z), 1e-9);
+  EXPECT_EQ(o.altitude_rate_fps(), rates.altitude_fps);
+  EXPECT_EQ(o.flight_path_angle_rel_rad(), rates.flight_path_angle_rel_rad());
 }
 
 }  // namespace
