@@ -69,8 +69,8 @@ void SeedIntegrator::step(RigidBodyState& s, const RigidBodyDerivative& d, doubl
   // Body rates by a simple Euler step: P_B = P_B + .2 P-dot.
   s.body_rates_rad_s += dt * d.body_rate_dot_rad_s2;
   // Euler angles by the trapezoid of the past rates and the present ones (with the new body rates).
-  const EulerRates present = trig ? euler_rates(s.euler, *trig, s.body_rates_rad_s)
-                                  : euler_rates(s.euler, s.body_rates_rad_s);
+  const EulerRates present =
+      trig ? euler_rates(*trig, s.body_rates_rad_s) : euler_rates(s.euler, s.body_rates_rad_s);
   s.euler.theta_rad += 0.5 * dt * (euler_rates_past_.theta_rad_s + present.theta_rad_s);
   s.euler.psi_rad += 0.5 * dt * (euler_rates_past_.psi_rad_s + present.psi_rad_s);
   s.euler.phi_rad += 0.5 * dt * (euler_rates_past_.phi_rad_s + present.phi_rad_s);

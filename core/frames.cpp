@@ -141,17 +141,19 @@ Eigen::Matrix3d euler_rate_matrix(const EulerAngles& e) {
 }
 
 EulerRates euler_rates(const EulerAngles& e, const Eigen::Vector3d& pqr) {
-  return euler_rates(e, euler_trig(e), pqr);
+  return euler_rates(euler_trig(e), pqr);
 }
 
-EulerRates euler_rates(const EulerAngles& e, const EulerTrig& t, const Eigen::Vector3d& pqr) {
-  // Inverse of euler_rate_matrix; matches 5.4.3 term by term.
-  const double sf = t.sf, cf = t.cf, cp = t.cp, tp = std::tan(e.psi_rad);
+EulerRates euler_rates(const EulerTrig& t, const Eigen::Vector3d& pqr) {
+  // Inverse of euler_rate_matrix, 5.4.3. Its roll rate p - q tan(psi) cos(phi) + r tan(psi)
+  // sin(phi) is p - tan(psi) (q cos(phi) - r sin(phi)) = p - sin(psi) theta_dot: the same rate
+  // from the sines and cosines already formed, without a tangent.
+  const double sf = t.sf, cf = t.cf, sp = t.sp, cp = t.cp;
   const double p = pqr.x(), q = pqr.y(), r = pqr.z();
   EulerRates d;
   d.theta_rad_s = (q * cf - r * sf) / cp;
   d.psi_rad_s = q * sf + r * cf;
-  d.phi_rad_s = p - q * tp * cf + r * tp * sf;
+  d.phi_rad_s = p - sp * d.theta_rad_s;
   return d;
 }
 

@@ -81,11 +81,11 @@ EulerAngles euler_from_body_to_platform(const Eigen::Matrix3d& eb);
 //   M = [[sin psi, 0, 1], [cos phi cos psi, sin phi, 0], [-sin phi cos psi, cos phi, 0]].
 Eigen::Matrix3d euler_rate_matrix(const EulerAngles& e);
 // 5.4.3: theta_dot = (Q cos phi - R sin phi) / cos psi, psi_dot = Q sin phi + R cos phi,
-// phi_dot = P - Q tan psi cos phi + R tan psi sin phi. Singular at psi = +-pi/2.
+// phi_dot = P - Q tan psi cos phi + R tan psi sin phi (formed as P - sin psi theta_dot).
+// Singular at psi = +-pi/2.
 EulerRates euler_rates(const EulerAngles& e, const Eigen::Vector3d& body_rates_rad_s);
-// The same with t = euler_trig(e) (identical results).
-EulerRates euler_rates(const EulerAngles& e, const EulerTrig& t,
-                       const Eigen::Vector3d& body_rates_rad_s);
+// The same from t = euler_trig(e) (identical results).
+EulerRates euler_rates(const EulerTrig& t, const Eigen::Vector3d& body_rates_rad_s);
 Eigen::Vector3d body_rates(const EulerAngles& e, const EulerRates& rates);
 
 // AUTOP1 (5.7.2): desired body-angle changes from Euler-angle differences at the current

@@ -204,14 +204,13 @@ TEST(Euler, SharedTrigonometryGivesTheSameBits) {
   for (const EulerAngles& e : angles) {
     const EulerTrig t = euler_trig(e);
     EXPECT_EQ(platform_to_body_from_trig(t), platform_to_body(e));
-    const EulerRates a = euler_rates(e, t, w), b = euler_rates(e, w);
+    const EulerRates a = euler_rates(t, w), b = euler_rates(e, w);
     EXPECT_EQ(a.theta_rad_s, b.theta_rad_s);
     EXPECT_EQ(a.psi_rad_s, b.psi_rad_s);
     EXPECT_EQ(a.phi_rad_s, b.phi_rad_s);
   }
   // The trigonometry given is really the one used.
-  EXPECT_NE(euler_rates(angles[0], EulerTrig{}, w).theta_rad_s,
-            euler_rates(angles[0], w).theta_rad_s);
+  EXPECT_NE(euler_rates(EulerTrig{}, w).theta_rad_s, euler_rates(angles[0], w).theta_rad_s);
   EXPECT_NE(platform_to_body_from_trig(EulerTrig{}), platform_to_body(angles[0]));
 }
 
@@ -257,6 +256,18 @@ Eigen::Matrix3d propagate(const Eigen::Matrix3d& c_bp, const Eigen::Vector3d& w,
   return rot_axis(w.normalized(), w.norm() * dt) * c_bp;
 }
 
+TEST(Euler, RollRateIsTheSeedsTangentForm) {
+  // 5.4.3 writes phi_dot = P - Q tan psi cos phi + R tan psi sin phi; euler_rates forms it as
+  // P - sin psi theta_dot. The two agree to rounding, also near the singular psi = +-pi/2.
+  const Eigen::Vector3d w(0.11, -0.23, 0.17);
+  for (double psi : {-1.5, -0.7, -1e-3, 0.0, 0.2, 1.0, 1.5707}) {
+    const EulerAngles e{0.4, psi, -2.1};
+    const double p = w.x(), q = w.y(), r = w.z(), t = std::tan(psi);
+    const double seed = p - q * t * std::cos(e.phi_rad) + r * t * std::sin(e.phi_rad);
+    EXPECT_NEAR(euler_rates(e, w).phi_rad_s, seed, 1e-14 * (1 + std::abs(seed))) << psi;
+  }
+}
+
 TEST(Euler, RatesMatchFiniteDifferenceOfPropagatedAttitude) {
   const Eigen::Vector3d w(0.11, -0.23, 0.17);  // P, Q, R rad/s
   for (const EulerAngles& e0 : {EulerAngles{0, 0, 0}, EulerAngles{-1.2, 0.3, 0.5},
@@ -280,7 +291,7 @@ TEST(Euler, IntegratedRatesTrackThePropagatedAttitude) {
   const Eigen::Matrix3d c0 = platform_to_body(e);
   const double dt = 0.005;
   auto f = [&](const Eigen::Vector3d& x) {
-    const EulerRates d = euler_rates({x[0], x[1], x[2]}, w);
+    const EulerRates d = euler_rates(EulerAngles{x[0], x[1], x[2]}, w);
     return Eigen::Vector3d(d.theta_rad_s, d.psi_rad_s, d.phi_rad_s);
   };
   Eigen::Vector3d x(e.theta_rad, e.psi_rad, e.phi_rad);
