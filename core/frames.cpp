@@ -85,8 +85,8 @@ Eigen::Matrix3d earth_fixed_to_inertial(double rotation_rad_s, double time_s) {
 EulerTrig euler_trig(const EulerAngles& e) {
   EulerTrig t;
   // Yaw and roll stay small on a launch (within 0.25 rad the series of core/small_angle_trig.h,
-  // libm beyond); pitch turns through 90 deg.
-  t.st = std::sin(e.theta_rad), t.ct = std::cos(e.theta_rad);
+  // libm beyond); pitch turns through 90 deg (reduced to within pi/16 of a multiple of pi/8).
+  reduced_sin_cos(e.theta_rad, t.st, t.ct);
   small_angle_sin_cos(e.psi_rad, t.sp, t.cp);
   small_angle_sin_cos(e.phi_rad, t.sf, t.cf);
   return t;

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -51,6 +52,44 @@ TEST(SmallAngleSinCos, WithinTwoUlpOfLibm) {
     EXPECT_LE(ulps(s, std::sin(x)), 2) << x;
     EXPECT_LE(ulps(c, std::cos(x)), 2) << x;
   }
+}
+
+TEST(ReducedSinCos, WithinFourUlpOfLibmOverEveryAttitude) {
+  // Every pitch an attitude takes and beyond, stepped off the multiples of pi/8 (where the
+  // reduction changes k) as well as onto them; zero crossings of sin and cos included.
+  int same = 0, n = 0;
+  std::int64_t worst = 0;
+  for (double x = -64.0; x <= 64.0; x += 0.000731) {
+    for (double y : {x, std::nearbyint(x / (M_PI / 8)) * (M_PI / 8), x + M_PI / 16}) {
+      if (!(std::abs(y) <= 64.0)) continue;
+      double s, c;
+      reduced_sin_cos(y, s, c);
+      const std::int64_t us = ulps(s, std::sin(y)), uc = ulps(c, std::cos(y));
+      ASSERT_LE(us, 4) << y;
+      ASSERT_LE(uc, 4) << y;
+      worst = std::max({worst, us, uc});
+      same += s == std::sin(y) && c == std::cos(y);
+      ++n;
+    }
+  }
+  EXPECT_GT(same, n / 4) << "many arguments give libm's own doubles";
+  EXPECT_GT(worst, 0) << "not libm itself";
+}
+
+TEST(ReducedSinCos, LibmBeyondItsRangeAndExactAtZero) {
+  for (double x : {64.5, -100.0, 1e9, double(INFINITY), double(NAN)}) {
+    double s, c;
+    reduced_sin_cos(x, s, c);
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(s), std::bit_cast<std::uint64_t>(std::sin(x))) << x;
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(c), std::bit_cast<std::uint64_t>(std::cos(x))) << x;
+  }
+  double s, c;
+  reduced_sin_cos(0.0, s, c);
+  EXPECT_EQ(s, 0.0);
+  EXPECT_EQ(c, 1.0);
+  reduced_sin_cos(M_PI / 2, s, c);
+  EXPECT_EQ(s, 1.0);
+  EXPECT_LE(std::abs(c), 1e-16);
 }
 
 }  // namespace
