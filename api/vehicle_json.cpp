@@ -284,10 +284,11 @@ Aerosurfaces read_surfaces(JsonReader r) {
   Table1D yaw = over_mach(r, "yaw_dcn", mach, is_non_negative, rule);
   r.finish();
   if (up.empty() || down.empty() || roll.empty() || yaw.empty()) return s;
+  // One copy of the Mach axis for the four (authority_at locates a Mach once for them all).
   s.pitch_up_dcm = std::move(up);
-  s.pitch_down_dcm = std::move(down);
-  s.roll_dcl = std::move(roll);
-  s.yaw_dcn = std::move(yaw);
+  s.pitch_down_dcm = s.pitch_up_dcm.with_values(down.y());
+  s.roll_dcl = s.pitch_up_dcm.with_values(roll.y());
+  s.yaw_dcn = s.pitch_up_dcm.with_values(yaw.y());
   return s;
 }
 

@@ -15,13 +15,27 @@ double at_mach(const Table1D& t, double mach, std::size_t& hint) {
 enum class PitchSides { kBoth, kUp, kDown };
 
 // The authority at (q, Mach), the Mach segment searches started from `hint`; a pitch bound not
-// asked for is left 0.
+// asked for is left 0. Tables on one Mach axis (a vehicle file's `mach`) share one located
+// point: the values at_mach gives each.
 SurfaceAuthority authority_at(const Aerosurfaces& s, const AeroReference& ref, double q_psf,
                               double mach, std::size_t& hint, PitchSides pitch) {
   SurfaceAuthority a;
   if (s.empty()) return a;
   const double qsc = q_psf * ref.area_ft2 * ref.chord_ft, qsb = q_psf * ref.area_ft2 * ref.span_ft;
-  const double roll = qsb * at_mach(s.roll_dcl, mach, hint);
+  const Table1D& roll_t = s.roll_dcl;
+  if (roll_t.shares_breaks(s.yaw_dcn) && roll_t.shares_breaks(s.pitch_up_dcm) &&
+      roll_t.shares_breaks(s.pitch_down_dcm)) {
+    const Table1D::Point p =
+        roll_t.locate(std::clamp(mach, roll_t.x().front(), roll_t.x().back()), hint);
+    const auto at = [&](const Table1D& t) { return std::max(t.at(p), 0.0); };
+    const double roll = qsb * at(roll_t), yaw = qsb * at(s.yaw_dcn);
+    a.positive_ftlbf = {roll, 0.0, yaw};
+    a.negative_ftlbf = {roll, 0.0, yaw};
+    if (pitch != PitchSides::kDown) a.positive_ftlbf.y() = qsc * at(s.pitch_up_dcm);
+    if (pitch != PitchSides::kUp) a.negative_ftlbf.y() = qsc * at(s.pitch_down_dcm);
+    return a;
+  }
+  const double roll = qsb * at_mach(roll_t, mach, hint);
   const double yaw = qsb * at_mach(s.yaw_dcn, mach, hint);
   a.positive_ftlbf = {roll, 0.0, yaw};
   a.negative_ftlbf = {roll, 0.0, yaw};

@@ -29,9 +29,21 @@ std::size_t segment_index(std::span<const double> breaks, double value) {
 }
 
 Table1D::Table1D(std::vector<double> x, std::vector<double> y, Extrapolation ex)
-    : x_(std::move(x)), y_(std::move(y)), ex_(ex) {
-  require_increasing(x_, "Table1D");
-  if (x_.size() != y_.size()) throw std::invalid_argument("Table1D: x and y differ in length");
+    : x_(std::make_shared<const std::vector<double>>(std::move(x))), y_(std::move(y)), ex_(ex) {
+  require_increasing(*x_, "Table1D");
+  if (x_->size() != y_.size()) throw std::invalid_argument("Table1D: x and y differ in length");
+}
+
+Table1D Table1D::with_values(std::vector<double> y) const {
+  if (y.size() != y_.size()) throw std::invalid_argument("Table1D: x and y differ in length");
+  Table1D t = *this;
+  t.y_ = std::move(y);
+  return t;
+}
+
+const std::vector<double>& Table1D::no_breaks() {
+  static const std::vector<double> none;
+  return none;
 }
 
 double Table1D::operator()(double v) const {
@@ -39,11 +51,10 @@ double Table1D::operator()(double v) const {
   return (*this)(v, fresh);
 }
 
-double Table1D::operator()(double v, std::size_t& hint) const {
-  if (x_.size() == 1) return y_[0];
-  const std::size_t i = segment_index(x_, v, hint);
-  const double f = fraction(x_, i, v, ex_);
-  return y_[i] + f * (y_[i + 1] - y_[i]);
+Table1D::Point Table1D::locate(double v, std::size_t& hint) const {
+  if (y_.size() <= 1) return {};  // one value, or none (at: NaN)
+  const std::size_t i = segment_index(*x_, v, hint);
+  return {i, fraction(*x_, i, v, ex_)};
 }
 
 Table2D::Table2D(std::vector<double> rows, std::vector<double> cols, std::vector<double> values,

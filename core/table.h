@@ -6,6 +6,7 @@
 // offending field; the constructors here re-check and throw std::invalid_argument).
 
 #include <cstddef>
+#include <limits>
 #include <memory>
 #include <span>
 #include <vector>
@@ -39,15 +40,33 @@ class Table1D {
  public:
   Table1D() = default;
   Table1D(std::vector<double> x, std::vector<double> y, Extrapolation ex = Extrapolation::kLinear);
+  // A table on this one's break points and extrapolation with other values (same count).
+  Table1D with_values(std::vector<double> y) const;
   double operator()(double x) const;
   // The same value, the segment search starting from `hint` (segment_index's hinted form).
-  double operator()(double x, std::size_t& hint) const;
-  const std::vector<double>& x() const { return x_; }
+  double operator()(double x, std::size_t& hint) const { return at(locate(x, hint)); }
+  // Where x falls: the segment and the fraction along it.
+  struct Point {
+    std::size_t i = 0;
+    double f = 0;
+  };
+  Point locate(double x, std::size_t& hint) const;
+  // The value at a point located in this table or in one that shares_breaks with it: the same
+  // value operator() gives there.
+  double at(const Point& p) const {
+    if (y_.size() <= 1) return y_.empty() ? std::numeric_limits<double>::quiet_NaN() : y_[0];
+    return y_[p.i] + p.f * (y_[p.i + 1] - y_[p.i]);
+  }
+  // The same break points (one copy, see with_values) and extrapolation.
+  bool shares_breaks(const Table1D& o) const { return x_ == o.x_ && ex_ == o.ex_; }
+  const std::vector<double>& x() const { return x_ ? *x_ : no_breaks(); }
   const std::vector<double>& y() const { return y_; }
-  bool empty() const { return x_.empty(); }
+  bool empty() const { return y_.empty(); }
 
  private:
-  std::vector<double> x_, y_;
+  static const std::vector<double>& no_breaks();
+  std::shared_ptr<const std::vector<double>> x_;
+  std::vector<double> y_;
   Extrapolation ex_ = Extrapolation::kLinear;
 };
 

@@ -81,6 +81,30 @@ TEST(AeroSurfaces, HintedTrimEqualsAuthorityThenTrim) {
   EXPECT_FALSE(none.any_saturated());
 }
 
+// The loader puts the four tables on one Mach axis, located once for all four; tables each on
+// a copy of it (as any other maker may build them) are looked up one by one, to the same bits.
+TEST(AeroSurfaces, OneMachAxisGivesEachTablesOwnLookup) {
+  const Aerosurfaces& shared = builtin().orbiter.surfaces;
+  ASSERT_TRUE(shared.roll_dcl.shares_breaks(shared.pitch_up_dcm));
+  ASSERT_TRUE(shared.yaw_dcn.shares_breaks(shared.pitch_down_dcm));
+  Aerosurfaces copies;
+  const auto copy = [](const Table1D& t) { return Table1D(t.x(), t.y(), Extrapolation::kHold); };
+  copies.pitch_up_dcm = copy(shared.pitch_up_dcm);
+  copies.pitch_down_dcm = copy(shared.pitch_down_dcm);
+  copies.roll_dcl = copy(shared.roll_dcl);
+  copies.yaw_dcn = copy(shared.yaw_dcn);
+  ASSERT_FALSE(copies.roll_dcl.shares_breaks(copies.yaw_dcn));
+  const AeroReference& ref = builtin().orbiter.aero.reference;
+  for (double mach : {0.0, 0.1, 0.3, 0.95, 1.0, 2.0, 4.5, 12.0, 30.0, 40.0, -1.0}) {
+    const SurfaceAuthority a = surface_authority(shared, ref, 400, mach);
+    const SurfaceAuthority b = surface_authority(copies, ref, 400, mach);
+    EXPECT_EQ(a.positive_ftlbf, b.positive_ftlbf) << mach;
+    EXPECT_EQ(a.negative_ftlbf, b.negative_ftlbf) << mach;
+  }
+  EXPECT_NE(surface_authority(shared, ref, 400, 0.3).positive_ftlbf,
+            surface_authority(shared, ref, 400, 4.5).positive_ftlbf);
+}
+
 TEST(AeroSurfaces, DryOrbiterTrimsOverAlphaZeroToFiftyAndItsCgTravel) {
   const Configuration& o = builtin().orbiter;
   const Vehicle& v = builtin();
