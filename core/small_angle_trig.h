@@ -3,8 +3,9 @@
 // limits are ~0.17 rad) by their Taylor series through x^11 and x^12 (the first term left out is
 // below 1e-17 of the value, so the result is within an ulp or two of libm's: 98.6 % of arguments
 // give libm's own double), which costs a fifth of a libm call; beyond it, libm. Used by the gimbal
-// solver's Newton residual, the engines' gimballed thrust directions and AERO's beta. The same for
-// atan2 near the x axis (AERO's alpha and beta in flight).
+// solver's Newton residual, the engines' gimballed thrust directions and AERO's beta; reduced to
+// such an angle, for the attitude's pitch. The same for atan2 near the x axis (AERO's alpha and
+// beta in flight).
 
 #include <array>
 #include <cmath>
@@ -30,8 +31,8 @@ inline void small_angle_sin_cos(double x, double& s, double& c) {
 // reduced to d = x - k pi/8, |d| <= pi/16, the series above for d and the angle sum with sin and
 // cos of k pi/8 (exactly rounded constants). pi/8 = P1 + P2 + P3 + 1e-35 with P1 and P2 of 30
 // bits (Cody and Waite), so k P1, x - k P1 and k P2 are exact and d is within an ulp of the true
-// one, also next to a zero of sin or cos; the result is within 4 ulp of libm's at a third of its
-// cost. Beyond 64 rad, libm.
+// one, also next to a zero of sin or cos; the result is within 4 ulp of libm's, inline, in about
+// two thirds of a libm call's instructions. Beyond 64 rad, libm.
 inline void reduced_sin_cos(double x, double& s, double& c) {
   if (!(std::abs(x) <= 64.0)) {
     s = std::sin(x);
