@@ -32,7 +32,8 @@ inline void small_angle_sin_cos(double x, double& s, double& c) {
 // cos of k pi/8 (exactly rounded constants). pi/8 = P1 + P2 + P3 + 1e-35 with P1 and P2 of 30
 // bits (Cody and Waite), so k P1, x - k P1 and k P2 are exact and d is within an ulp of the true
 // one, also next to a zero of sin or cos; the result is within 4 ulp of libm's, inline, in about
-// two thirds of a libm call's instructions. Beyond 64 rad, libm.
+// two thirds of a libm call's instructions (a zero keeps no sign: sin -0 is +0, as the series'
+// own). Beyond 64 rad, libm.
 inline void reduced_sin_cos(double x, double& s, double& c) {
   if (!(std::abs(x) <= 64.0)) {
     s = std::sin(x);

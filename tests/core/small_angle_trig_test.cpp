@@ -9,12 +9,23 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
+#include <limits>
 
 namespace lass {
 namespace {
 
+// The distance in representable doubles, through zero when the signs differ (+0 and -0 are one
+// point); no overflow whatever the two values.
 std::int64_t ulps(double a, double b) {
-  return std::llabs(std::bit_cast<std::int64_t>(a) - std::bit_cast<std::int64_t>(b));
+  const auto key = [](double x) {
+    const auto i = std::bit_cast<std::int64_t>(x);
+    return i < 0 ? std::numeric_limits<std::int64_t>::min() - i : i;
+  };
+  const std::int64_t ka = key(a), kb = key(b);
+  const std::uint64_t d = ka > kb ? static_cast<std::uint64_t>(ka) - static_cast<std::uint64_t>(kb)
+                                  : static_cast<std::uint64_t>(kb) - static_cast<std::uint64_t>(ka);
+  return static_cast<std::int64_t>(
+      std::min<std::uint64_t>(d, std::numeric_limits<std::int64_t>::max()));
 }
 
 TEST(SmallAngleAtan2, WithinTwoUlpOfLibmNearTheXAxis) {
@@ -87,6 +98,11 @@ TEST(ReducedSinCos, LibmBeyondItsRangeAndExactAtZero) {
   reduced_sin_cos(0.0, s, c);
   EXPECT_EQ(s, 0.0);
   EXPECT_EQ(c, 1.0);
+  reduced_sin_cos(-0.0, s, c);
+  EXPECT_EQ(s, 0.0);  // +0: no sign promised for a zero (libm's is -0)
+  EXPECT_EQ(c, 1.0);
+  EXPECT_EQ(ulps(0.0, -0.0), 0);
+  EXPECT_EQ(ulps(1e-320, -1e-320), 2 * ulps(1e-320, 0.0));
   reduced_sin_cos(M_PI / 2, s, c);
   EXPECT_EQ(s, 1.0);
   EXPECT_LE(std::abs(c), 1e-16);
