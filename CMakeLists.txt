@@ -23,6 +23,7 @@ set(LASS_SANITIZE "" CACHE STRING
     "Sanitizers for every target, e.g. address,undefined (empty: none; docs/fuzzing.md)")
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+include(cmake/tuning.cmake)  # -mtune for the build machine (LASS_TUNE): same results, faster
 if(LASS_WERROR)
   add_compile_options(-Werror)
 endif()

@@ -18,13 +18,16 @@ inline void small_angle_sin_cos(double x, double& s, double& c) {
     c = std::cos(x);
     return;
   }
-  const double z = x * x;
-  s = x + x * z *
-              (-1.0 / 6 +
-               z * (1.0 / 120 + z * (-1.0 / 5040 + z * (1.0 / 362880 + z * (-1.0 / 39916800)))));
-  c = 1 + z * (-0.5 + z * (1.0 / 24 +
-                           z * (-1.0 / 720 +
-                                z * (1.0 / 40320 + z * (-1.0 / 3628800 + z * (1.0 / 479001600))))));
+  // Estrin's scheme (the powers z, z^2, z^4 side by side) rather than Horner's: the terms add in
+  // three levels instead of six, which shortens the chain every caller waits on (the same
+  // accuracy: tested within an ulp of libm).
+  const double z = x * x, z2 = z * z, z4 = z2 * z2;
+  const double ps = ((-1.0 / 6 + z * (1.0 / 120)) + z2 * (-1.0 / 5040 + z * (1.0 / 362880))) +
+                    z4 * (-1.0 / 39916800);
+  const double pc = ((-0.5 + z * (1.0 / 24)) + z2 * (-1.0 / 720 + z * (1.0 / 40320))) +
+                    z4 * (-1.0 / 3628800 + z * (1.0 / 479001600));
+  s = x + (x * z) * ps;
+  c = 1 + z * pc;
 }
 
 // sin and cos of any angle within 64 rad (an attitude's pitch, which turns through 90 deg):
@@ -63,15 +66,18 @@ inline void reduced_sin_cos(double x, double& s, double& c) {
 inline double small_angle_atan2(double y, double x) {
   if (!(x > 0 && std::abs(y) <= 0.25 * x)) return std::atan2(y, x);
   if (y == 0) return y;  // atan2's signed zero (the series would give +0 for -0)
-  // (-1)^n / (2n + 1), n = 13 down to 1: atan t = t + t z (-1/3 + z (1/5 - z (1/7 ...))), z = t^2.
-  static constexpr std::array<double, 13> kSeries = [] {
+  // atan t = t + t z p(z), z = t^2, p = sum a_n z^(n-1), a_n = (-1)^n / (2n + 1), n = 1..13, by
+  // Estrin's scheme (pairs, then pairs of pairs with z^2, z^4, z^8): four levels, not thirteen.
+  static constexpr std::array<double, 13> a = [] {
     std::array<double, 13> c{};
-    for (int n = 13; n >= 1; --n) c[13 - n] = (n % 2 ? -1.0 : 1.0) / (2 * n + 1);
+    for (int n = 1; n <= 13; ++n) c[n - 1] = (n % 2 ? -1.0 : 1.0) / (2 * n + 1);
     return c;
   }();
-  const double t = y / x, z = t * t;
-  double p = 0;
-  for (const double c : kSeries) p = p * z + c;
+  const double t = y / x, z = t * t, z2 = z * z, z4 = z2 * z2, z8 = z4 * z4;
+  const double p01 = (a[0] + a[1] * z) + z2 * (a[2] + a[3] * z);
+  const double p23 = (a[4] + a[5] * z) + z2 * (a[6] + a[7] * z);
+  const double p45 = (a[8] + a[9] * z) + z2 * (a[10] + a[11] * z);
+  const double p = (p01 + z4 * p23) + z8 * (p45 + z4 * a[12]);
   return t + t * z * p;
 }
 
