@@ -23,24 +23,19 @@ SurfaceAuthority authority_at(const Aerosurfaces& s, const AeroReference& ref, d
   if (s.empty()) return a;
   const double qsc = q_psf * ref.area_ft2 * ref.chord_ft, qsb = q_psf * ref.area_ft2 * ref.span_ft;
   const Table1D& roll_t = s.roll_dcl;
-  if (roll_t.shares_breaks(s.yaw_dcn) && roll_t.shares_breaks(s.pitch_up_dcm) &&
-      roll_t.shares_breaks(s.pitch_down_dcm)) {
-    const Table1D::Point p =
-        roll_t.locate(std::clamp(mach, roll_t.x().front(), roll_t.x().back()), hint);
-    const auto at = [&](const Table1D& t) { return std::max(t.at(p), 0.0); };
-    const double roll = qsb * at(roll_t), yaw = qsb * at(s.yaw_dcn);
-    a.positive_ftlbf = {roll, 0.0, yaw};
-    a.negative_ftlbf = {roll, 0.0, yaw};
-    if (pitch != PitchSides::kDown) a.positive_ftlbf.y() = qsc * at(s.pitch_up_dcm);
-    if (pitch != PitchSides::kUp) a.negative_ftlbf.y() = qsc * at(s.pitch_down_dcm);
-    return a;
-  }
-  const double roll = qsb * at_mach(roll_t, mach, hint);
-  const double yaw = qsb * at_mach(s.yaw_dcn, mach, hint);
+  const bool one_axis = roll_t.shares_breaks(s.yaw_dcn) && roll_t.shares_breaks(s.pitch_up_dcm) &&
+                        roll_t.shares_breaks(s.pitch_down_dcm);
+  const Table1D::Point p =
+      one_axis ? roll_t.locate(std::clamp(mach, roll_t.x().front(), roll_t.x().back()), hint)
+               : Table1D::Point{};
+  const auto value = [&](const Table1D& t) {
+    return one_axis ? std::max(t.at(p), 0.0) : at_mach(t, mach, hint);
+  };
+  const double roll = qsb * value(roll_t), yaw = qsb * value(s.yaw_dcn);
   a.positive_ftlbf = {roll, 0.0, yaw};
   a.negative_ftlbf = {roll, 0.0, yaw};
-  if (pitch != PitchSides::kDown) a.positive_ftlbf.y() = qsc * at_mach(s.pitch_up_dcm, mach, hint);
-  if (pitch != PitchSides::kUp) a.negative_ftlbf.y() = qsc * at_mach(s.pitch_down_dcm, mach, hint);
+  if (pitch != PitchSides::kDown) a.positive_ftlbf.y() = qsc * value(s.pitch_up_dcm);
+  if (pitch != PitchSides::kUp) a.negative_ftlbf.y() = qsc * value(s.pitch_down_dcm);
   return a;
 }
 
