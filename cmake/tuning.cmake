@@ -2,7 +2,7 @@
 # among instructions of the same instruction set and orders them for that processor's pipeline;
 # it never changes the instruction set (the binary runs on any x86-64) nor a floating-point
 # operation (no FMA, no reassociation), so the results are the untuned build's to the last bit
-# (the reference outputs are identical). It took ~7 % off the minor cycle on this machine's AMD
+# (the reference outputs are identical). It took 5-8 % off the minor cycle on this machine's AMD
 # EPYC. LASS_TUNE= (empty) keeps the compiler's default, generic.
 set(LASS_TUNE "native" CACHE STRING "Processor to tune for, -mtune=... (empty: the compiler's default)")
 if(LASS_TUNE)
