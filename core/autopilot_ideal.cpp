@@ -157,8 +157,9 @@ void IdealAutopilot::step(const Configuration& config, const AutopilotInput& in,
   // 5.7.2, 5.7.3.2: on the first pass, the desired Euler changes, wrapped, transformed to body
   // angle changes [d_phi_D, d_theta_D, d_psi_D].
   if (first) {
-    const Eigen::Vector3d d =
-        body_angle_error(in.attitude, wrapped_difference(in.command, in.attitude));
+    const EulerAngles change = wrapped_difference(in.command, in.attitude);
+    const Eigen::Vector3d d = in.attitude_trig ? body_angle_error(*in.attitude_trig, change)
+                                               : body_angle_error(in.attitude, change);
     for (int k = 0; k < 3; ++k) {
       AccAxisState& a = axes_[static_cast<std::size_t>(k)];
       a.delta_desired = d[k];
@@ -264,7 +265,7 @@ void IdealAutopilot::step(const Configuration& config, const AutopilotInput& in,
   const GimbalAngles* start = gimbal_start_ ? &*gimbal_start_ : nullptr;
   const GimbalSolution g = solve_gimbals(config.engines, groups, in.engine_thrust_lbf,
                                          in.mass.cg_ft, moment, p_.gimbal, start);
-  gimbal_start_ = g.common();
+  gimbal_start_ = g.next_start;
   out.pitch_gimbal_rad = g.pitch_rad;
   out.yaw_gimbal_rad = g.yaw_rad;
   out.gimbals_by_group = true;  // limit_per_engine: bP + s bR of the engine's group, bY

@@ -131,10 +131,13 @@ EulerAngles euler_from_body_to_platform(const Eigen::Matrix3d& eb) {
 }
 
 Eigen::Matrix3d euler_rate_matrix(const EulerAngles& e) {
+  return euler_rate_matrix(euler_trig(e));
+}
+
+Eigen::Matrix3d euler_rate_matrix(const EulerTrig& t) {
   // omega_body = phi_dot e1 + rot1(phi) psi_dot e3 + rot1(phi) rot3(psi) theta_dot e2, the rates
   // of the successive rotations carried into body axes.
-  const double sf = std::sin(e.phi_rad), cf = std::cos(e.phi_rad);
-  const double sp = std::sin(e.psi_rad), cp = std::cos(e.psi_rad);
+  const double sf = t.sf, cf = t.cf, sp = t.sp, cp = t.cp;
   Eigen::Matrix3d m;
   m << sp, 0, 1, cf * cp, sf, 0, -sf * cp, cf, 0;
   return m;
@@ -162,7 +165,11 @@ Eigen::Vector3d body_rates(const EulerAngles& e, const EulerRates& d) {
 }
 
 Eigen::Vector3d body_angle_error(const EulerAngles& e, const EulerAngles& delta) {
-  return euler_rate_matrix(e) * Eigen::Vector3d(delta.theta_rad, delta.psi_rad, delta.phi_rad);
+  return body_angle_error(euler_trig(e), delta);
+}
+
+Eigen::Vector3d body_angle_error(const EulerTrig& t, const EulerAngles& delta) {
+  return euler_rate_matrix(t) * Eigen::Vector3d(delta.theta_rad, delta.psi_rad, delta.phi_rad);
 }
 
 Eigen::Matrix3d platform_to_plumbline(const Eigen::Vector3d& r_p, const Eigen::Vector3d& u_q) {

@@ -43,9 +43,10 @@ struct GroupSums {
 };
 
 // Newton's method on the three moment equations of the header (the pitch of group g is
-// bP + s bR). Returns the iterations taken, 0 when it did not converge.
+// bP + s bR). Returns the iterations taken, 0 when it did not converge; then `inverse` holds the
+// last iteration's inverse Jacobian (the next solve's carry, GimbalAngles).
 int solve_newton(const GroupSums& g, const Eigen::Vector3d& m, const GimbalOptions& o, double& bp,
-                 double& by, double& br) {
+                 double& by, double& br, Eigen::Matrix3d& inverse) {
   for (int k = 1; k <= o.newton_iterations; ++k) {
     double sp, cp, sy, cy, sr, cr;
     small_angle_sin_cos(bp, sp, cp);
@@ -81,13 +82,18 @@ int solve_newton(const GroupSums& g, const Eigen::Vector3d& m, const GimbalOptio
     // Singular against the columns' scale (|det| = product of the norms for orthogonal ones),
     // compared squared: no square roots.
     if (!(det * det > 1e-24 * jac.col(0).squaredNorm() * c0.squaredNorm())) return 0;
+    const double inv_det = 1.0 / det;  // one division, not three (each ~4 cycles' throughput)
     const Eigen::Vector3d step =
-        Eigen::Vector3d(c0.dot(residual), c1.dot(residual), c2.dot(residual)) / det;
+        Eigen::Vector3d(c0.dot(residual), c1.dot(residual), c2.dot(residual)) * inv_det;
     bp -= step.x();
     by -= step.y();
     br -= step.z();
     if (!std::isfinite(bp + by + br)) return 0;
-    if (step.cwiseAbs().maxCoeff() <= o.newton_step_rad) return k;
+    if (step.cwiseAbs().maxCoeff() <= o.newton_step_rad) {
+      inverse << c0.transpose(), c1.transpose(), c2.transpose();
+      inverse *= inv_det;
+      return k;
+    }
   }
   return 0;
 }
@@ -106,11 +112,14 @@ namespace {
 void solve_common(const GroupSums& g, const Eigen::Vector3d& moment_ftlbf,
                   const GimbalOptions& options, const GimbalAngles* start, GimbalSolution& out) {
   double bp = 0, by = 0, br = 0;
+  Eigen::Matrix3d inverse = Eigen::Matrix3d::Zero();
   if (start && options.iterations > 1 && options.yaw_factor == 1.0) {
-    bp = start->pitch_rad;
-    by = start->yaw_rad;
-    br = start->roll_rad;
-    out.newton_iterations = solve_newton(g, moment_ftlbf, options, bp, by, br);
+    // The start carried to this moment by the inverse Jacobian where it was found (zero: none).
+    const Eigen::Vector3d carry = start->angles_per_moment * (moment_ftlbf - start->moment_ftlbf);
+    bp = start->pitch_rad + carry.x();
+    by = start->yaw_rad + carry.y();
+    br = start->roll_rad + carry.z();
+    out.newton_iterations = solve_newton(g, moment_ftlbf, options, bp, by, br, inverse);
     // The sweeps' branch: every angle within a quarter turn (a Newton step can leave it only
     // for a moment at the edge of what the thrust can give).
     constexpr double kQuarter = 1.5707963267948966;
@@ -161,6 +170,11 @@ void solve_common(const GroupSums& g, const Eigen::Vector3d& moment_ftlbf,
   out.pitch_common_rad = bp;
   out.yaw_common_rad = by;
   out.roll_differential_rad = br;
+  out.next_start = {bp, by, br, Eigen::Vector3d::Zero(), Eigen::Matrix3d::Zero()};
+  if (out.newton_iterations > 0) {
+    out.next_start.moment_ftlbf = moment_ftlbf;
+    out.next_start.angles_per_moment = inverse;
+  }
 }
 
 // Each engine's angles within the gimbal limit: bP + s bR for its group (three values), bY.

@@ -64,8 +64,10 @@ struct GimbalOptions {
   // the model should produce the moment it is asked for.
   double yaw_factor = 1.0;
   // With a starting point (solve_gimbals' `start`), the coupled three-axis equations are solved
-  // by Newton's method instead: from the last minor cycle's angles it converges in one or two
-  // iterations, where the sweeps need ~4 with three arcsines and arctangents each. It stops
+  // by Newton's method instead: from the last minor cycle's angles carried to the new moment
+  // (GimbalAngles) it converges in one iteration, two at a step of the command or the thrust
+  // (1.13 a solve over the nominal flight; 1.8 from the bare angles), where the sweeps need ~4
+  // with three arcsines and arctangents each. It stops
   // once no angle moves by more than newton_step_rad: convergence is quadratic, the error left
   // is K step^2 with K <= 0.12 over the nominal flight's solves (median 1e-4), so
   // < 1.2e-11 rad after a step of 1e-5. It falls back to the sweeps after newton_iterations,
@@ -75,11 +77,17 @@ struct GimbalOptions {
   double newton_step_rad = 1e-5;
 };
 
-// The common angles of a previous solution: Newton's starting point.
+// The common angles of a previous solution: Newton's starting point. Where Newton found them it
+// also gives the moment they were solved for and the inverse Jacobian there (rows bP, bY, bR;
+// columns M_X, M_Y, M_Z), and the next solve starts from the angles carried to its own moment to
+// first order: its first step is then the second-order remainder, not the cycle's whole change.
+// Zero (the sweeps' answers, a caller's own start): from the angles as they are.
 struct GimbalAngles {
   double pitch_rad = 0;
   double yaw_rad = 0;
   double roll_rad = 0;
+  Eigen::Vector3d moment_ftlbf = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d angles_per_moment = Eigen::Matrix3d::Zero();  // rad per ft-lbf
 };
 
 struct GimbalSolution {
@@ -96,7 +104,7 @@ struct GimbalSolution {
   std::array<bool, 3> moment_unreachable{};
   bool too_many_engines = false;  // count() > kMaxEngines: nothing computed, angles zero
   int newton_iterations = 0;      // Newton iterations that solved it; 0: solved by the sweeps
-  GimbalAngles common() const { return {pitch_common_rad, yaw_common_rad, roll_differential_rad}; }
+  GimbalAngles next_start;        // the common angles, with Newton's first-order carry (above)
 };
 
 // The one engine of a cluster of two or more still giving thrust (the others out), or -1. A lone

@@ -198,6 +198,37 @@ TEST(GimbalModel, NewtonFromTheLastSolutionMatchesTheSweeps) {
   }
 }
 
+TEST(GimbalModel, NewtonsCarryToANewMomentSavesTheFirstStep) {
+  // A solve's next_start carries its angles to the next moment by the inverse Jacobian: one
+  // minor cycle's change of the command (~1 %) then converges in one iteration where the bare
+  // angles need two, to the same angles (the sweeps' within 1e-8) and a moment exact to 1e-11.
+  const Configuration& c = builtin().mated;
+  const Eigen::Vector3d cg = c.mass.at(120000).cg_ft;
+  const std::vector<double> t = thrusts(c.engines, 1000);
+  const Eigen::Vector3d m0(3e6, -2e7, 3e7), m1(3.03e6, -2.02e7, 3.01e7);
+  const GimbalAngles rough{0, 0, 0};
+  const GimbalSolution first = solve_gimbals(c.engines, t, cg, m0, {}, &rough);
+  ASSERT_GE(first.newton_iterations, 1);
+  EXPECT_EQ(first.next_start.moment_ftlbf, m0);
+  EXPECT_GT(first.next_start.angles_per_moment.norm(), 0);
+  GimbalAngles bare = first.next_start;
+  bare.angles_per_moment.setZero();
+  const GimbalSolution carried = solve_gimbals(c.engines, t, cg, m1, {}, &first.next_start);
+  const GimbalSolution uncarried = solve_gimbals(c.engines, t, cg, m1, {}, &bare);
+  const GimbalSolution sweeps = solve_gimbals(c.engines, t, cg, m1);
+  EXPECT_EQ(carried.newton_iterations, 1);
+  EXPECT_EQ(uncarried.newton_iterations, 2);
+  for (const GimbalSolution* g : {&carried, &uncarried}) {
+    EXPECT_NEAR(g->pitch_common_rad, sweeps.pitch_common_rad, 1e-8);
+    EXPECT_NEAR(g->yaw_common_rad, sweeps.yaw_common_rad, 1e-8);
+    EXPECT_NEAR(g->roll_differential_rad, sweeps.roll_differential_rad, 1e-8);
+  }
+  EXPECT_LT((actual_moment(c.engines, 1000, cg, carried) - m1).norm(), 1e-11 * m1.norm());
+  // The sweeps' answer carries nothing: no Jacobian was formed.
+  EXPECT_EQ(sweeps.next_start.angles_per_moment, Eigen::Matrix3d::Zero());
+  EXPECT_EQ(sweeps.next_start.pitch_rad, sweeps.pitch_common_rad);
+}
+
 TEST(GimbalModel, NewtonFallsBackWhereTheMomentCannotBeReached) {
   // No exact solution: Newton cannot converge, and the sweeps' clamped answer and flags stand.
   const Configuration& c = builtin().orbiter;
