@@ -82,7 +82,7 @@ int solve_newton(const GroupSums& g, const Eigen::Vector3d& m, const GimbalOptio
     // Singular against the columns' scale (|det| = product of the norms for orthogonal ones),
     // compared squared: no square roots.
     if (!(det * det > 1e-24 * jac.col(0).squaredNorm() * c0.squaredNorm())) return 0;
-    const double inv_det = 1.0 / det;  // one division, not three (each ~4 cycles' throughput)
+    const double inv_det = 1.0 / det;  // for the step and, once converged, the carry
     const Eigen::Vector3d step =
         Eigen::Vector3d(c0.dot(residual), c1.dot(residual), c2.dot(residual)) * inv_det;
     bp -= step.x();
