@@ -13,13 +13,21 @@ const lass::api::LoadedScenario& nominal() {
   return sc;
 }
 
-void BM_MajorCycle(benchmark::State& state) {
+// Major cycles of the nominal flight, a new flight whenever one ends. keep_samples: as a run
+// for the archive or a watcher (READO's display parameters every 2 s), or as a sweep's or a
+// study's flight, which forms none (the cycle's physics alone).
+void major_cycles(benchmark::State& state, bool keep_samples) {
   const auto& sc = nominal();
-  auto sim = std::make_unique<lass::Simulation>(sc.vehicle, sc.scenario);
+  const auto fresh = [&] {
+    auto sim = std::make_unique<lass::Simulation>(sc.vehicle, sc.scenario);
+    sim->keep_samples = keep_samples;
+    return sim;
+  };
+  auto sim = fresh();
   for (auto _ : state) {
     if (sim->done()) {
       state.PauseTiming();
-      sim = std::make_unique<lass::Simulation>(sc.vehicle, sc.scenario);
+      sim = fresh();
       state.ResumeTiming();
     }
     sim->step_major();
@@ -28,7 +36,16 @@ void BM_MajorCycle(benchmark::State& state) {
   state.counters["per_minor_cycle"] = benchmark::Counter(
       5, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
+
+void BM_MajorCycle(benchmark::State& state) {
+  major_cycles(state, true);
+}
 BENCHMARK(BM_MajorCycle);
+
+void BM_MajorCycleNoSamples(benchmark::State& state) {
+  major_cycles(state, false);
+}
+BENCHMARK(BM_MajorCycleNoSamples);
 
 void BM_NominalRun(benchmark::State& state) {
   const auto& sc = nominal();
