@@ -157,9 +157,8 @@ void IdealAutopilot::step(const Configuration& config, const AutopilotInput& in,
   // 5.7.2, 5.7.3.2: on the first pass, the desired Euler changes, wrapped, transformed to body
   // angle changes [d_phi_D, d_theta_D, d_psi_D].
   if (first) {
-    const EulerAngles change = wrapped_difference(in.command, in.attitude);
-    const Eigen::Vector3d d = in.attitude_trig ? body_angle_error(*in.attitude_trig, change)
-                                               : body_angle_error(in.attitude, change);
+    const Eigen::Vector3d d =
+        body_angle_error(in.attitude, wrapped_difference(in.command, in.attitude));
     for (int k = 0; k < 3; ++k) {
       AccAxisState& a = axes_[static_cast<std::size_t>(k)];
       a.delta_desired = d[k];

@@ -18,11 +18,10 @@ namespace lass {
 // One minor-cycle pass. The sequencer owns the mass bookkeeping of 5.7.3.1 and passes the
 // current mass point; the autopilots integrate nothing but their own control states.
 struct AutopilotInput {
-  int pass = 1;                              // J = 1..5; 1 when guidance has issued a new command
-  double time_s = 0;                         // ground elapsed time T (AUTOP2's gain schedule)
-  EulerAngles attitude;                      // theta_E, psi_E, phi_E from EOM
-  const EulerTrig* attitude_trig = nullptr;  // optional: euler_trig(attitude) (the same results)
-  EulerAngles command;  // theta_G, psi_G, phi_G from guidance (read when J = 1)
+  int pass = 1;          // J = 1..5; 1 when guidance has issued a new command
+  double time_s = 0;     // ground elapsed time T (AUTOP2's gain schedule)
+  EulerAngles attitude;  // theta_E, psi_E, phi_E from EOM
+  EulerAngles command;   // theta_G, psi_G, phi_G from guidance (read when J = 1)
   Eigen::Vector3d body_rates_rad_s = Eigen::Vector3d::Zero();  // p, q, r from EOM
   MassPoint mass;  // CG and inertias at the current mass (FAT)
   // Each engine's thrust T_i = engine_thrust_lbf * P_E(i) (5.7.3.1), given by its two factors

@@ -131,12 +131,10 @@ EulerAngles euler_from_body_to_platform(const Eigen::Matrix3d& eb) {
 }
 
 Eigen::Matrix3d euler_rate_matrix(const EulerAngles& e) {
-  return euler_rate_matrix(euler_trig(e));
-}
-
-Eigen::Matrix3d euler_rate_matrix(const EulerTrig& t) {
   // omega_body = phi_dot e1 + rot1(phi) psi_dot e3 + rot1(phi) rot3(psi) theta_dot e2, the rates
-  // of the successive rotations carried into body axes.
+  // of the successive rotations carried into body axes. The sines and cosines of euler_trig, as
+  // EOM's: no libm calls for the small yaw and roll.
+  const EulerTrig t = euler_trig(e);
   const double sf = t.sf, cf = t.cf, sp = t.sp, cp = t.cp;
   Eigen::Matrix3d m;
   m << sp, 0, 1, cf * cp, sf, 0, -sf * cp, cf, 0;
@@ -165,11 +163,7 @@ Eigen::Vector3d body_rates(const EulerAngles& e, const EulerRates& d) {
 }
 
 Eigen::Vector3d body_angle_error(const EulerAngles& e, const EulerAngles& delta) {
-  return body_angle_error(euler_trig(e), delta);
-}
-
-Eigen::Vector3d body_angle_error(const EulerTrig& t, const EulerAngles& delta) {
-  return euler_rate_matrix(t) * Eigen::Vector3d(delta.theta_rad, delta.psi_rad, delta.phi_rad);
+  return euler_rate_matrix(e) * Eigen::Vector3d(delta.theta_rad, delta.psi_rad, delta.phi_rad);
 }
 
 Eigen::Matrix3d platform_to_plumbline(const Eigen::Vector3d& r_p, const Eigen::Vector3d& u_q) {

@@ -54,8 +54,9 @@ struct EulerRates {
   double phi_rad_s = 0;
 };
 
-// sin and cos of the three Euler angles, formed once per attitude for C_bp, the Euler rates and
-// AUTOP1's body-angle errors (which then skip the work they would repeat, with the same values).
+// sin and cos of the three Euler angles, formed once per attitude for C_bp and the Euler rates
+// (which then skip the work they would repeat, with the same values); the Euler-rate matrix of
+// AUTOP1's body-angle errors takes the same ones.
 struct EulerTrig {
   double st = 0, ct = 1;  // theta
   double sp = 0, cp = 1;  // psi
@@ -80,7 +81,6 @@ EulerAngles euler_from_body_to_platform(const Eigen::Matrix3d& eb);
 // Body rates [P, Q, R] = M * [theta_dot, psi_dot, phi_dot]:
 //   M = [[sin psi, 0, 1], [cos phi cos psi, sin phi, 0], [-sin phi cos psi, cos phi, 0]].
 Eigen::Matrix3d euler_rate_matrix(const EulerAngles& e);
-Eigen::Matrix3d euler_rate_matrix(const EulerTrig& t);  // the same, t = euler_trig(e)
 // 5.4.3: theta_dot = (Q cos phi - R sin phi) / cos psi, psi_dot = Q sin phi + R cos phi,
 // phi_dot = P - Q tan psi cos phi + R tan psi sin phi (formed as P - sin psi theta_dot).
 // Singular at psi = +-pi/2.
@@ -96,8 +96,6 @@ Eigen::Vector3d body_rates(const EulerAngles& e, const EulerRates& rates);
 //   psi_err = -d_theta sin phi cos psi + d_psi cos phi,  phi_err = d_theta sin psi + d_phi;
 // i.e. euler_rate_matrix(e) * [d_theta, d_psi, d_phi], exact to first order in the differences.
 Eigen::Vector3d body_angle_error(const EulerAngles& e, const EulerAngles& delta);
-Eigen::Vector3d body_angle_error(const EulerTrig& t,
-                                 const EulerAngles& delta);  // t = euler_trig(e)
 
 // Plumbline / guidance frame (GUIDAN 5.3.1, 5.3.3): rows U_RP = unit(R_P),
 // U_YP = U_ZP x U_RP, U_ZP = unit(U_RP x U_q) (X_G up, Y_G, Z_G downrange). The seed writes

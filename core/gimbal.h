@@ -67,8 +67,8 @@ struct GimbalOptions {
   // by Newton's method instead: from the last minor cycle's angles carried to the new moment
   // (GimbalAngles) it converges in one iteration, two at a step of the command or the thrust
   // (1.13 a solve over the nominal flight; 1.8 from the bare angles), where the sweeps need ~4
-  // with three arcsines and arctangents each. It stops
-  // once no angle moves by more than newton_step_rad: convergence is quadratic, the error left
+  // with three arcsines and arctangents each. It stops once no angle moves by more than
+  // newton_step_rad: convergence is quadratic, the error left
   // is K step^2 with K <= 0.12 over the nominal flight's solves (median 1e-4), so
   // < 1.2e-11 rad after a step of 1e-5. It falls back to the sweeps after newton_iterations,
   // for a singular Jacobian, or when the moment cannot be reached exactly (the sweeps clamp and

@@ -306,7 +306,6 @@ class Fun {
     in.pass = pass;
     in.time_s = s_.t;
     in.attitude = s_.body.euler;
-    in.attitude_trig = &s_.env.euler_trig;  // the environment's, at this state
     in.command = s_.cmd.attitude;
     in.body_rates_rad_s = s_.body.body_rates_rad_s;
     in.mass = s_.env.mass;
