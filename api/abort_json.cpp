@@ -1,6 +1,7 @@
 #include "api/abort_json.h"
 
 #include <cmath>
+#include <vector>
 
 #include "api/result_strings.h"
 #include "core/abort_modes.h"
@@ -49,6 +50,9 @@ json candidates_json(const AbortSummary& a) {
                    {"range_to_site_nmi", number_or_null(c.range_to_site_nmi)},
                    {"terminal_altitude_ft", number_or_null(c.terminal_altitude_ft)},
                    {"margin", c.margin},
+                   {"margins", std::vector<double>(c.margins.smallest_first.begin(),
+                                                   c.margins.smallest_first.begin() +
+                                                       static_cast<long>(c.margins.count))},
                    {"settings", candidate_settings(c)}});
   return out;
 }

@@ -201,6 +201,9 @@ std::vector<FieldSpec> launch_result() {
           number("abort/candidates/range_to_site_nmi", "null: no terminal state").null_ok(),
           number("abort/candidates/terminal_altitude_ft", "null: no terminal state").null_ok(),
           number("abort/candidates/margin", kMargin),
+          field("abort/candidates/margins", T::kNumbers,
+                "dimensionless: every criterion's margin, smallest first (the first is margin); "
+                "margins within 1e-9 tie and the next decides the pick"),
       });
   settings_rows(f, "abort/settings");
   settings_rows(f, "abort/candidates/settings");

@@ -91,30 +91,49 @@ std::vector<AbortCandidate> abort_candidates(const AbortConfig& request, const G
 }
 
 double abort_margin(const AbortSummary& a, const AbortConfig& c, const OrbiterLimits& limits) {
-  double m = 1.0;
-  auto below = [&m](double value, double limit) {
-    if (limit > 0) m = std::min(m, 1.0 - value / limit);
+  return abort_margins(a, c, limits).smallest_first[0];
+}
+
+AbortMargins abort_margins(const AbortSummary& a, const AbortConfig& c,
+                           const OrbiterLimits& limits) {
+  AbortMargins out;
+  auto add = [&out](double m) {  // kept sorted: insertion into at most kMaxCriteria
+    std::size_t i = out.count++;
+    for (; i > 0 && out.smallest_first[i - 1] > m; --i)
+      out.smallest_first[i] = out.smallest_first[i - 1];
+    out.smallest_first[i] = m;
+  };
+  auto only = [](double m) {
+    AbortMargins one;
+    one.smallest_first[0] = m;
+    one.count = 1;
+    return one;
+  };
+  auto below = [&add](double value, double limit) {
+    if (limit > 0) add(1.0 - value / limit);
   };
   below(a.max_q_psf, limits.max_q_psf);
   below(a.max_heating_btu_ft2_s, limits.max_heating_rate_btu_ft2_s);
   below(a.max_normal_load_g, std::min(limits.max_normal_load_g, c.load_limit_g));
   below(a.max_q_alpha_psf_deg, limits.max_q_alpha_psf_deg);
   if (a.mode_flown == AbortMode::kOrbit) {
-    if (!a.orbit) return -1.0;
+    if (!a.orbit) return only(-1.0);
     const double target = c.orbit_perigee_altitude_ft;
     const double perigee = (a.orbit->perigee_alt_ft - target + kOrbitPerigeeToleranceFt) / target;
     // In orbit the perigee is the target's by construction: the margin is the propellant left.
-    return std::min(m, perigee >= 0 ? a.orbit_propellant_fraction : perigee);
+    add(std::min(1.0, perigee >= 0 ? a.orbit_propellant_fraction : perigee));
+    return out;
   }
-  if (!a.terminal_reached) return -1.0;
+  if (!a.terminal_reached) return only(-1.0);
   below(a.terminal_weight_lb, limits.max_landing_weight_lb);
   below(a.terminal_range_to_site_nmi, c.max_range_nmi);
   const double half = 0.5 * (c.max_altitude_ft - c.min_altitude_ft);
   if (half > 0)
-    m = std::min(m, std::min(a.terminal_altitude_ft - c.min_altitude_ft,
-                             c.max_altitude_ft - a.terminal_altitude_ft) /
-                        half);
-  return m;
+    add(std::min(1.0, std::min(a.terminal_altitude_ft - c.min_altitude_ft,
+                               c.max_altitude_ft - a.terminal_altitude_ft) /
+                          half));
+  if (out.count == 0) add(1.0);
+  return out;
 }
 
 int mode_preference(AbortMode mode) {
@@ -129,6 +148,21 @@ int mode_preference(AbortMode mode) {
       break;
   }
   return 0;
+}
+
+// Margins this close are a tie. Many are equal by design (the landing weight after the dump
+// bounds most returns and downrange successes alike); rounding, not physics, would decide them.
+constexpr double kMarginTie = 1e-9;
+
+// Whether c has the more margin: the smallest margins compared first, the next where they tie.
+bool more_margin(const AbortCandidate& c, const AbortCandidate& b) {
+  const std::size_t n = std::min(c.margins.count, b.margins.count);
+  for (std::size_t k = 0; k < n; ++k) {
+    const double mc = c.margins.smallest_first[k], mb = b.margins.smallest_first[k];
+    if (mc > mb + kMarginTie) return true;
+    if (mc < mb - kMarginTie) return false;
+  }
+  return n == 0 && c.margin > b.margin + kMarginTie;  // no criteria listed: the margin alone
 }
 
 std::size_t choose_candidate(const std::vector<AbortCandidate>& candidates) {
@@ -150,7 +184,7 @@ std::size_t choose_candidate(const std::vector<AbortCandidate>& candidates) {
         continue;
       }
     }
-    if (c.margin > b.margin) best = i;
+    if (more_margin(c, b)) best = i;
   }
   return best;
 }

@@ -65,13 +65,19 @@ inline constexpr double kAheadConeDeg = 60.0;
 // orbiter's load). > 0: inside every criterion; < 0: the shortfall of the worst; -1 for an abort
 // that never reached a terminal state or an orbit.
 double abort_margin(const AbortSummary& a, const AbortConfig& c, const OrbiterLimits& limits);
+// Every one of those criteria's margins, smallest first (the first is abort_margin; -1 alone
+// without a terminal state or an orbit).
+AbortMargins abort_margins(const AbortSummary& a, const AbortConfig& c,
+                           const OrbiterLimits& limits);
 
 // The preference of a mode (higher first): orbit, downrange, launch site — the Shuttle's order
 // for a performance loss (abort to orbit, transoceanic, return to launch site).
 int mode_preference(AbortMode mode);
 
 // The candidate to fly: a success of the most preferred mode, the largest margin among them;
-// with no success, the best outcome (miss before loss), the largest margin. Ties: the first.
+// with no success, the best outcome (miss before loss), the largest margin. Margins within 1e-9
+// of each other tie, and the next smallest criterion's margin decides (`margins`, smallest
+// first: the most margin where each is tightest); all tied, the first.
 std::size_t choose_candidate(const std::vector<AbortCandidate>& candidates);
 
 }  // namespace lass

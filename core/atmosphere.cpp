@@ -9,7 +9,10 @@
 //   XGB(14) molecular weight at ZB, linear in Z between them -> kXGB
 #include "core/atmosphere.h"
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
+#include <vector>
 
 #include "core/atmosphere_layers.h"
 #include "core/constants.h"
@@ -82,7 +85,76 @@ AtmosphereRatios us1962(double z) {
   return atmos::ratios_from_state(tm, p, m, z);
 }
 
+// atmos3_tabulated's table: per layer of the model (geometric bases, -5 km to the 500 km
+// ceiling), `count` equal cubics from `first` on, each in t = (z - its start) / its width.
+struct Cubic {
+  std::array<double, 4> c;  // value = ((c3 t + c2) t + c1) t + c0
+  double at(double t) const { return ((c[3] * t + c[2]) * t + c[1]) * t + c[0]; }
+};
+struct CubicSegment {
+  Cubic pressure, density, sound;
+};
+struct RatioTable {
+  std::vector<double> base_m;  // layer bases, the ceiling last
+  std::vector<double> per_m;   // cubics per metre in each layer
+  std::vector<std::size_t> first, count;
+  std::vector<CubicSegment> cubic;
+};
+
+// The cubic through v(0), v(1/3), v(2/3), v(1): Newton's forward differences in monomial form.
+Cubic through(double v0, double v1, double v2, double v3) {
+  const double d1 = v1 - v0, d2 = v2 - 2 * v1 + v0, d3 = v3 - 3 * v2 + 3 * v1 - v0;
+  return {{v0, 3 * d1 - 1.5 * d2 + d3, 4.5 * (d2 - d3), 4.5 * d3}};
+}
+
+RatioTable build_ratio_table() {
+  RatioTable t;
+  for (std::size_t i = 0; i + 1 < kHB.size(); ++i)  // HB(10) = 88.743 km' is ZB(1) = 90 km
+    t.base_m.push_back(atmos::kEarthRadiusM * kHB[i] / (atmos::kEarthRadiusM - kHB[i]));
+  for (double z : kZB)
+    if (z <= kAtmos3LassCeilingM) t.base_m.push_back(z);
+  t.base_m.front() = kAtmos3MinAltitudeM;  // -5 km' is lower than -5 km: start at the range
+  for (std::size_t i = 0; i + 1 < t.base_m.size(); ++i) {
+    const double z0 = t.base_m[i], z1 = t.base_m[i + 1];
+    const std::size_t n = static_cast<std::size_t>(std::ceil((z1 - z0) / kAtmos3TableStepM));
+    const double width = (z1 - z0) / static_cast<double>(n);
+    t.first.push_back(t.cubic.size());
+    t.count.push_back(n);
+    t.per_m.push_back(static_cast<double>(n) / (z1 - z0));
+    for (std::size_t j = 0; j < n; ++j) {
+      const double a = z0 + static_cast<double>(j) * width;
+      // The layer's end points just inside it: atmos3 at a base is one side's (the sound ratio
+      // steps at 90 km).
+      const double a_in = j == 0 ? std::nextafter(z0, z1) : a;
+      const double b_in = j + 1 == n ? std::nextafter(z1, z0) : a + width;
+      const AtmosphereRatios r[4] = {atmos3(a_in), atmos3(a + width / 3), atmos3(a + 2 * width / 3),
+                                     atmos3(b_in)};
+      auto fit = [&](double AtmosphereRatios::*v) {
+        return through(r[0].*v, r[1].*v, r[2].*v, r[3].*v);
+      };
+      t.cubic.push_back({fit(&AtmosphereRatios::pressure), fit(&AtmosphereRatios::density),
+                         fit(&AtmosphereRatios::speed_of_sound)});
+    }
+  }
+  return t;
+}
+
 }  // namespace
+
+AeroAtmosphereRatios atmos3_tabulated(double z, std::size_t& layer_hint) noexcept {
+  static const RatioTable t = build_ratio_table();  // once
+  if (!(z >= kAtmos3MinAltitudeM)) {
+    const double n = std::numeric_limits<double>::quiet_NaN();
+    return {n, n, n};
+  }
+  if (z > kAtmos3LassCeilingM) return {0.0, 0.0, kAtmos3SoundRatioAbove90km};
+  const std::size_t layer = segment_index(t.base_m, z, layer_hint);
+  const double x = (z - t.base_m[layer]) * t.per_m[layer];
+  const std::size_t j = std::min(static_cast<std::size_t>(x), t.count[layer] - 1);
+  const CubicSegment& s = t.cubic[t.first[layer] + j];
+  const double u = x - static_cast<double>(j);
+  return {s.pressure.at(u), s.density.at(u), s.sound.at(u)};
+}
 
 AltitudeRange atmos3_range(const Atmos3Options& options) {
   return {kAtmos3MinAltitudeM,

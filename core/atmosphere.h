@@ -4,6 +4,8 @@
 // ratios by the sea-level constants of core/constants.h. Model, sources and edge rules:
 // docs/models/atmosphere.md.
 
+#include <cstddef>
+
 namespace lass {
 
 // LASS edge rules of 5.5.5. With lass_limits off the 1962 model itself is evaluated to 700 km.
@@ -51,5 +53,26 @@ struct AtmosphereProperties {
   double speed_of_sound_fps;
 };
 AtmosphereProperties dimensional(const AtmosphereRatios& ratios);
+
+// The three ratios AERO reads each minor cycle (5.5.2): pressure (for the engines' back
+// pressure), density and speed of sound.
+struct AeroAtmosphereRatios {
+  double pressure;
+  double density;
+  double speed_of_sound;
+};
+
+// Cubics of the tabulated ATMOS3 no longer than this within each layer (geometric, m).
+inline constexpr double kAtmos3TableStepM = 125.0;
+
+// ATMOS3 (LASS limits) as the seed itself used it, from a table (5.5.5: Table XII): within each
+// layer of the 1962 model, cubics in geometric altitude at most kAtmos3TableStepM long through
+// four points of atmos3 each (its ends, just inside the layer, and thirds), built once. Against
+// atmos3 every ratio is within 1e-9 relative (tests/core/atmosphere_test.cpp); the layers' kinks
+// are knots, and the edge rules are atmos3's (NaN below -5 km and for NaN, zero above 500 km, the
+// sound ratio held above 90 km). A fifth of atmos3's cost: AERO's hot path. `layer_hint`:
+// segment_index's hint over the layers (any value gives the same ratios).
+AeroAtmosphereRatios atmos3_tabulated(double geometric_altitude_m,
+                                      std::size_t& layer_hint) noexcept;
 
 }  // namespace lass

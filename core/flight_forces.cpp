@@ -51,10 +51,12 @@ Environment environment(const FlightContext& c, const FlightState& s, const Rigi
 void environment(const FlightContext& c, const FlightState& s, const RigidBodyState& x,
                  Environment& en) {
   en.altitude_ft = oblate_altitude_ft(c.sc.earth, x.position_ft, c.pole_unit);
-  const AtmosphereProperties a = dimensional(atmos3(en.altitude_ft * kMPerFt));
-  en.atmosphere.pressure_psf = a.pressure_psf;
-  en.atmosphere.density_slug_ft3 = a.density_slug_ft3 * c.sc.density_scale;
-  en.atmosphere.speed_of_sound_fps = a.speed_of_sound_fps;
+  // ATMOS3 from its table, times the sea-level values as AERO forms them (5.5.2).
+  const AeroAtmosphereRatios a =
+      atmos3_tabulated(en.altitude_ft * kMPerFt, en.atmosphere_layer_hint);
+  en.atmosphere.pressure_psf = a.pressure * kSeaLevelPressurePsf;
+  en.atmosphere.density_slug_ft3 = a.density * kSeaLevelDensitySlugFt3 * c.sc.density_scale;
+  en.atmosphere.speed_of_sound_fps = a.speed_of_sound * kSeaLevelSpeedOfSoundFps;
   en.atmosphere.density_ratio = en.atmosphere.density_slug_ft3 / kSeaLevelDensitySlugFt3;
   en.mass = s.cfg->mass.at(s.mass_slug, en.mass_hint);
   AeroInput ai;

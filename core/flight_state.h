@@ -50,7 +50,8 @@ struct Environment {
   // gives the same results).
   Table2D::Hint aero_hint;
   std::size_t mass_hint = 0;
-  std::size_t surface_hint = 0;  // the aerosurfaces' Mach segment (core/aero_surfaces.h)
+  std::size_t atmosphere_layer_hint = 0;  // ATMOS3's table (atmos3_tabulated)
+  std::size_t surface_hint = 0;           // the aerosurfaces' Mach segment (core/aero_surfaces.h)
 };
 
 // The insertion cut-off test of 5.1 (sticky once the velocity is reached within a step).

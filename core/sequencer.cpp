@@ -524,7 +524,8 @@ class Fun {
         a.orbit_propellant_fraction = left_lb / c_.vehicle->orbiter_propellant_weight_lb;
       }
       judge_abort(a, c_.sc.abort, c_.vehicle->orbiter_limits, reason);
-      a.margin = abort_margin(a, c_.sc.abort, c_.vehicle->orbiter_limits);
+      a.margins = abort_margins(a, c_.sc.abort, c_.vehicle->orbiter_limits);
+      a.margin = a.margins.smallest_first[0];
     }
     r.status = status_of(reason, r.abort.has_value());
     emit("end", to_string(reason));
@@ -732,6 +733,7 @@ AbortDecision Simulation::evaluate_abort_modes(const AbortConfig& request) const
       c.outcome = r.abort->outcome;
       c.outcome_reason = r.abort->outcome_reason;
       c.margin = r.abort->margin;
+      c.margins = r.abort->margins;
       if (r.abort->terminal_reached) {
         c.range_to_site_nmi = r.abort->terminal_range_to_site_nmi;
         c.terminal_altitude_ft = r.abort->terminal_altitude_ft;
@@ -740,6 +742,8 @@ AbortDecision Simulation::evaluate_abort_modes(const AbortConfig& request) const
       c.outcome = AbortOutcome::kLoss;
       c.outcome_reason = "the run ended before the abort";
       c.margin = -1;
+      c.margins.smallest_first[0] = -1;
+      c.margins.count = 1;
     }
     d.candidates.push_back(std::move(c));
   }

@@ -3,6 +3,8 @@
 // printout gave (insertion state, targets, peaks). Plain data; api/ renders it as JSON.
 
 #include <Eigen/Core>
+#include <array>
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <vector>
@@ -123,6 +125,14 @@ struct LimitBreach {
   double t_s = 0;
 };
 
+// Every criterion's fractional margin of a judged abort, smallest first (abort_margins,
+// core/abort_modes.h): the first is abort_margin.
+struct AbortMargins {
+  static constexpr std::size_t kMaxCriteria = 8;
+  std::array<double, kMaxCriteria> smallest_first{};
+  std::size_t count = 0;
+};
+
 // One candidate the abort-mode determinator flew in fast time (core/abort_modes.h).
 struct AbortCandidate {
   AbortConfig config;  // the fixed-mode abort block flown (mode, site, searched parameters)
@@ -132,7 +142,8 @@ struct AbortCandidate {
   AbortOutcome outcome = AbortOutcome::kPending;
   std::string outcome_reason;
   double range_to_site_nmi = 0, terminal_altitude_ft = 0;  // NaN: no terminal state
-  double margin = 0;  // abort_margin: > 0 inside every criterion, < 0 short of one
+  double margin = 0;     // abort_margin: > 0 inside every criterion, < 0 short of one
+  AbortMargins margins;  // every criterion's (the choice's ties)
 };
 
 // The determinator's decision: every candidate flown and the one picked.
@@ -151,6 +162,7 @@ struct AbortSummary {
   std::optional<OrbitSummary> orbit;      // abort to orbit: the orbit at the end of the burn
   double orbit_propellant_fraction = 0;   // ... and the orbiter's propellant left, of its load
   double margin = 0;                      // abort_margin of this outcome
+  AbortMargins margins;                   // every criterion's, smallest first
   std::optional<double> cutoff_t_s;
   CutoffReason cutoff_reason = CutoffReason::kNone;
   bool terminal_reached = false;

@@ -95,7 +95,13 @@ TEST(AbortModes, CandidatesAreBoundedOrderedAndThePickIsTheMostPreferredSuccess)
     if (c.outcome == AbortOutcome::kSuccess) {
       EXPECT_LE(mode_preference(c.config.mode), mode_preference(pick.config.mode));
       if (c.config.mode == pick.config.mode) {
-        EXPECT_LE(c.margin, pick.margin);
+        EXPECT_LE(c.margin, pick.margin + 1e-9);  // within 1e-9: a tie, the next criterion's
+        // Each criterion's margin, smallest first: none beats the pick's before one falls short.
+        for (std::size_t k = 0; k < std::min(c.margins.count, pick.margins.count); ++k) {
+          const double mc = c.margins.smallest_first[k], mp = pick.margins.smallest_first[k];
+          EXPECT_LE(mc, mp + 1e-9) << c.config.site_name << " criterion " << k;
+          if (mc < mp - 1e-9) break;
+        }
       }
     }
   EXPECT_EQ(r.abort->site_name, pick.config.site_name);
@@ -123,6 +129,28 @@ TEST(AbortModes, ChooseCandidatePrefersOrbitThenDownrangeThenLaunchSite) {
   EXPECT_EQ(
       choose_candidate({cand(M::kOrbit, O::kLoss, -0.5), cand(M::kDownrange, O::kLoss, -0.2)}),
       1u);  // then the larger margin
+}
+
+// Margins within 1e-9 tie (rounding in the last digits does not pick), and the next tightest
+// criterion decides; all tied, the first.
+TEST(AbortModes, ChooseCandidateBreaksTiesOnTheNextTightestCriterion) {
+  auto cand = [](std::vector<double> smallest_first) {
+    AbortCandidate c;
+    c.config.mode = AbortMode::kDownrange;
+    c.outcome = AbortOutcome::kSuccess;
+    for (double m : smallest_first) c.margins.smallest_first[c.margins.count++] = m;
+    c.margin = smallest_first.front();
+    return c;
+  };
+  // The landing weight's 2/31 for both, to the last digits apart; the range then decides.
+  EXPECT_EQ(choose_candidate(
+                {cand({0.0645161290321948, 0.3, 0.9}), cand({0.0645161290321925, 0.5, 0.6})}),
+            1u);
+  EXPECT_EQ(choose_candidate(
+                {cand({0.0645161290321925, 0.5, 0.6}), cand({0.0645161290321948, 0.3, 0.9})}),
+            0u);
+  EXPECT_EQ(choose_candidate({cand({0.0645, 0.2}), cand({0.0645 + 2e-9, 0.1})}), 1u);
+  EXPECT_EQ(choose_candidate({cand({0.1, 0.2}), cand({0.1, 0.2 + 5e-10})}), 0u);
 }
 
 TEST(AbortModes, SitesAheadAndBehindFollowTheHeading) {

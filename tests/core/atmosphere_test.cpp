@@ -4,9 +4,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include "core/atmosphere_1976.h"
 #include "core/constants.h"
@@ -252,6 +254,69 @@ TEST(Atmos3, OutsideItsRangeEveryOutputIsNaN) {
   EXPECT_EQ(atmos3_range().min_m, -5000.0);
   EXPECT_TRUE(std::isinf(atmos3_range().max_m));
   EXPECT_EQ(atmos3_range(no_limits()).max_m, 700e3);
+}
+
+// ---- ATMOS3 tabulated (AERO's hot path) ----
+
+// Every ratio within 1e-9 of atmos3 across the range, sampled every 7.31 m (not a multiple of the
+// cubics' length, so the samples fall everywhere inside them), with the hint carried and fresh.
+TEST(Atmos3Tabulated, WithinOnePartInABillionOfAtmos3) {
+  double worst[3] = {0, 0, 0};
+  std::size_t hint = 0;
+  for (double z = -5000.0; z <= 500e3; z += 7.31) {
+    const AtmosphereRatios exact = atmos3(z);
+    const AeroAtmosphereRatios t = atmos3_tabulated(z, hint);
+    worst[0] = std::max(worst[0], rel(t.pressure, exact.pressure));
+    worst[1] = std::max(worst[1], rel(t.density, exact.density));
+    worst[2] = std::max(worst[2], rel(t.speed_of_sound, exact.speed_of_sound));
+    std::size_t fresh = 7;
+    const AeroAtmosphereRatios f = atmos3_tabulated(z, fresh);
+    ASSERT_TRUE(f.pressure == t.pressure && f.density == t.density &&
+                f.speed_of_sound == t.speed_of_sound)
+        << z;
+  }
+  EXPECT_LT(worst[0], 1e-9);
+  EXPECT_LT(worst[1], 1e-9);
+  EXPECT_LT(worst[2], 1e-9);
+  // And not exact: the samples do fall between the cubics' points.
+  EXPECT_GT(worst[1], 1e-13);
+}
+
+// Each layer base is one of the cubics' points (taken just inside the layer above): there the
+// table gives atmos3's own ratios.
+TEST(Atmos3Tabulated, ExactAtTheLayerBases) {
+  std::vector<double> bases = {-5000.0};
+  for (double h : {0.0, 11000.0, 20000.0, 32000.0, 47000.0, 52000.0, 61000.0, 79000.0})
+    bases.push_back(geometric_of(h));
+  for (double z : {90e3, 100e3, 110e3, 120e3, 150e3, 160e3, 170e3, 190e3, 230e3, 300e3, 400e3})
+    bases.push_back(z);
+  for (double z : bases) {
+    std::size_t hint = 0;
+    const AeroAtmosphereRatios t = atmos3_tabulated(z, hint);
+    const AtmosphereRatios exact = atmos3(std::nextafter(z, 1e9));
+    EXPECT_EQ(t.pressure, exact.pressure) << z;
+    EXPECT_EQ(t.density, exact.density) << z;
+    EXPECT_EQ(t.speed_of_sound, exact.speed_of_sound) << z;
+  }
+}
+
+TEST(Atmos3Tabulated, EdgeRulesAreAtmos3s) {
+  std::size_t hint = 0;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (double z : {-5000.001, -1e6, nan}) {
+    const AeroAtmosphereRatios t = atmos3_tabulated(z, hint);
+    EXPECT_TRUE(std::isnan(t.pressure) && std::isnan(t.density) && std::isnan(t.speed_of_sound))
+        << z;
+  }
+  for (double z : {500e3 + 1e-3, 650e3, 1e7}) {
+    const AeroAtmosphereRatios t = atmos3_tabulated(z, hint);
+    EXPECT_EQ(t.pressure, 0.0);
+    EXPECT_EQ(t.density, 0.0);
+    EXPECT_EQ(t.speed_of_sound, kAtmos3SoundRatioAbove90km);
+  }
+  // Held above 90 km: every cubic there is the constant itself.
+  for (double z : {90e3 + 1.0, 95e3 + 0.37, 250e3 + 3.3, 499e3})
+    EXPECT_EQ(atmos3_tabulated(z, hint).speed_of_sound, kAtmos3SoundRatioAbove90km) << z;
 }
 
 // ---- U.S. Standard Atmosphere 1976 ----

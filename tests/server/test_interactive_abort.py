@@ -31,14 +31,23 @@ def cli_decision(t_s):
 
 
 def best_per_mode(candidates):
-    """choose_candidate within one mode: the best outcome, then the largest margin, the first
-    on ties."""
+    """choose_candidate within one mode: the best outcome, then the most margin (each
+    criterion's, smallest first; within 1e-9 a tie and the next decides), the first on ties."""
+    def more_margin(c, b):
+        for mc, mb in zip(c["margins"], b["margins"]):
+            if mc > mb + 1e-9:
+                return True
+            if mc < mb - 1e-9:
+                return False
+        return False
+
     best = {}
     for c in candidates:
-        key = (RANK[c["outcome"]], c["margin"] if c["margin"] is not None else -1e300)
-        if c["mode"] not in best or key > best[c["mode"]][0]:
-            best[c["mode"]] = (key, c)
-    return {m: c for m, (_, c) in best.items()}
+        b = best.get(c["mode"])
+        if b is None or RANK[c["outcome"]] > RANK[b["outcome"]] or (
+                RANK[c["outcome"]] == RANK[b["outcome"]] and more_margin(c, b)):
+            best[c["mode"]] = c
+    return best
 
 
 async def frames_of(url, on_frame=None):
