@@ -107,6 +107,43 @@ Cubic through(double v0, double v1, double v2, double v3) {
   return {{v0, 3 * d1 - 1.5 * d2 + d3, 4.5 * (d2 - d3), 4.5 * d3}};
 }
 
+// A layer's n equal cubics, [z0, z1] (its ends taken just inside it: atmos3 at a base is one
+// side's, and the sound ratio steps at 90 km).
+std::vector<CubicSegment> layer_cubics(double z0, double z1, std::size_t n) {
+  std::vector<CubicSegment> out;
+  const double width = (z1 - z0) / static_cast<double>(n);
+  for (std::size_t j = 0; j < n; ++j) {
+    const double a = z0 + static_cast<double>(j) * width;
+    const double a_in = j == 0 ? std::nextafter(z0, z1) : a;
+    const double b_in = j + 1 == n ? std::nextafter(z1, z0) : a + width;
+    const AtmosphereRatios r[4] = {atmos3(a_in), atmos3(a + width / 3), atmos3(a + 2 * width / 3),
+                                   atmos3(b_in)};
+    auto fit = [&](double AtmosphereRatios::*v) {
+      return through(r[0].*v, r[1].*v, r[2].*v, r[3].*v);
+    };
+    out.push_back({fit(&AtmosphereRatios::pressure), fit(&AtmosphereRatios::density),
+                   fit(&AtmosphereRatios::speed_of_sound)});
+  }
+  return out;
+}
+
+// The largest relative error of those cubics, at the two points of each where a cubic through
+// its ends and thirds errs most (t = 0.1208, 0.8792: the extremes of t (t - 1/3) (t - 2/3) (t -
+// 1)).
+double layer_error(double z0, double z1, const std::vector<CubicSegment>& cubics) {
+  const double width = (z1 - z0) / static_cast<double>(cubics.size());
+  double worst = 0;
+  for (std::size_t j = 0; j < cubics.size(); ++j)
+    for (double u : {0.1208, 0.8792}) {
+      const AtmosphereRatios r = atmos3(z0 + (static_cast<double>(j) + u) * width);
+      const CubicSegment& c = cubics[j];
+      worst = std::max({worst, std::abs(c.pressure.at(u) / r.pressure - 1),
+                        std::abs(c.density.at(u) / r.density - 1),
+                        std::abs(c.sound.at(u) / r.speed_of_sound - 1)});
+    }
+  return worst;
+}
+
 RatioTable build_ratio_table() {
   RatioTable t;
   for (std::size_t i = 0; i + 1 < kHB.size(); ++i)  // HB(10) = 88.743 km' is ZB(1) = 90 km
@@ -116,25 +153,20 @@ RatioTable build_ratio_table() {
   t.base_m.front() = kAtmos3MinAltitudeM;  // -5 km' is lower than -5 km: start at the range
   for (std::size_t i = 0; i + 1 < t.base_m.size(); ++i) {
     const double z0 = t.base_m[i], z1 = t.base_m[i + 1];
-    const std::size_t n = static_cast<std::size_t>(std::ceil((z1 - z0) / kAtmos3TableStepM));
-    const double width = (z1 - z0) / static_cast<double>(n);
+    // The fewest cubics within the tolerance: the error falls as the fourth power of their
+    // length, so each try scales the count by that rule (with 10 % to spare) until one holds.
+    std::size_t n = static_cast<std::size_t>(std::ceil((z1 - z0) / 2000.0));
+    std::vector<CubicSegment> cubics = layer_cubics(z0, z1, n);
+    for (double e = layer_error(z0, z1, cubics); e > kAtmos3TableTolerance;
+         e = layer_error(z0, z1, cubics)) {
+      const double grow = 1.1 * std::pow(e / kAtmos3TableTolerance, 0.25);
+      n = std::max(n + 1, static_cast<std::size_t>(std::ceil(static_cast<double>(n) * grow)));
+      cubics = layer_cubics(z0, z1, n);
+    }
     t.first.push_back(t.cubic.size());
     t.count.push_back(n);
     t.per_m.push_back(static_cast<double>(n) / (z1 - z0));
-    for (std::size_t j = 0; j < n; ++j) {
-      const double a = z0 + static_cast<double>(j) * width;
-      // The layer's end points just inside it: atmos3 at a base is one side's (the sound ratio
-      // steps at 90 km).
-      const double a_in = j == 0 ? std::nextafter(z0, z1) : a;
-      const double b_in = j + 1 == n ? std::nextafter(z1, z0) : a + width;
-      const AtmosphereRatios r[4] = {atmos3(a_in), atmos3(a + width / 3), atmos3(a + 2 * width / 3),
-                                     atmos3(b_in)};
-      auto fit = [&](double AtmosphereRatios::*v) {
-        return through(r[0].*v, r[1].*v, r[2].*v, r[3].*v);
-      };
-      t.cubic.push_back({fit(&AtmosphereRatios::pressure), fit(&AtmosphereRatios::density),
-                         fit(&AtmosphereRatios::speed_of_sound)});
-    }
+    t.cubic.insert(t.cubic.end(), cubics.begin(), cubics.end());
   }
   return t;
 }

@@ -62,15 +62,17 @@ struct AeroAtmosphereRatios {
   double speed_of_sound;
 };
 
-// Cubics of the tabulated ATMOS3 no longer than this within each layer (geometric, m).
-inline constexpr double kAtmos3TableStepM = 125.0;
+// The tabulated ATMOS3's relative error where its cubics err most (each layer's count is the
+// fewest that keep within it).
+inline constexpr double kAtmos3TableTolerance = 5e-10;
 
 // ATMOS3 (LASS limits) as the seed itself used it, from a table (5.5.5: Table XII): within each
-// layer of the 1962 model, cubics in geometric altitude at most kAtmos3TableStepM long through
-// four points of atmos3 each (its ends, just inside the layer, and thirds), built once. Against
-// atmos3 every ratio is within 1e-9 relative (tests/core/atmosphere_test.cpp); the layers' kinks
-// are knots, and the edge rules are atmos3's (NaN below -5 km and for NaN, zero above 500 km, the
-// sound ratio held above 90 km). A fifth of atmos3's cost: AERO's hot path. `layer_hint`:
+// layer of the 1962 model, equal cubics in geometric altitude through four points of atmos3 each
+// (its ends, just inside the layer, and thirds), as few as keep kAtmos3TableTolerance; built
+// once (1,285 cubics, 123 KB: small enough to stay in cache). Against atmos3 every ratio is
+// within 1e-9 relative (tests/core/atmosphere_test.cpp); the layers' kinks are knots, and the
+// edge rules are atmos3's (NaN below -5 km and for NaN, zero above 500 km, the sound ratio held
+// above 90 km). No power, exponential or logarithm: AERO's hot path. `layer_hint`:
 // segment_index's hint over the layers (any value gives the same ratios).
 AeroAtmosphereRatios atmos3_tabulated(double geometric_altitude_m,
                                       std::size_t& layer_hint) noexcept;

@@ -165,6 +165,9 @@ class Fun {
       const bool tgo = cause == CutoffCause::kAbortTgo;
       s_.result.abort->cutoff_t_s = s_.t;
       s_.result.abort->cutoff_reason = tgo ? CutoffReason::kTgo : CutoffReason::kFuel;
+      // Burnt to depletion inside the step: what its fraction left is rounding, not propellant
+      // to dump (a few 1e-12 slug of it started and ended a dump in the same cycle).
+      if (!tgo) s_.propellant_slug = 0;
       emit("abort_cutoff", tgo ? "T_GO below 1 s" : "orbiter propellant depleted");
     } else if (propellant_depleted(from, true, s_.insertion.velocity_reached)) {
       emit("orbiter_depletion", "orbiter propellant depleted before insertion");
