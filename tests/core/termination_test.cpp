@@ -167,6 +167,24 @@ TEST(Termination, AnAbortRunCompletesWhateverEndedIt) {
   EXPECT_EQ(r.abort->outcome_reason, "no terminal state within the time limit");
 }
 
+// A fuel cut-off burns the orbiter's propellant to depletion inside its step: none is left, and
+// nothing is dumped (the step's rounding once left a few 1e-12 slug, which started and ended a
+// "0.0 lb" dump in the same cycle).
+TEST(AbortDump, AFuelCutoffLeavesNothingToDump) {
+  const SimulationResult r = fly(builtin("abort-launch-site"));
+  ASSERT_TRUE(r.abort && r.abort->cutoff_t_s);
+  ASSERT_EQ(r.abort->cutoff_reason, CutoffReason::kFuel);
+  for (const Event& e : r.events) {
+    EXPECT_NE(e.kind, "propellant_dump_start") << e.t_s << " " << e.detail;
+    EXPECT_NE(e.kind, "propellant_dump_end") << e.t_s;
+  }
+  for (const Sample& s : r.samples) {
+    if (s.t_s > *r.abort->cutoff_t_s) {
+      EXPECT_EQ(s.fuel_remaining_lb, 0.0) << s.t_s;
+    }
+  }
+}
+
 // After a T_GO cut-off with propellant aboard the orbiter dumps it at the vehicle's rate: the
 // weight falls by the rate between the coast samples, stops at the dry weight when none is left,
 // and mass and propellant fall together (FAT reads the lighter orbiter's CG and inertias).
