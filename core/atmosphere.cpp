@@ -128,8 +128,8 @@ std::vector<CubicSegment> layer_cubics(double z0, double z1, std::size_t n) {
 }
 
 // The largest relative error of those cubics, at the two points of each where a cubic through
-// its ends and thirds errs most (t = 0.1208, 0.8792: the extremes of t (t - 1/3) (t - 2/3) (t -
-// 1)).
+// its ends and thirds errs most: t = 0.1208 and 0.8792, the outer extremes of the product
+// t (t - 1/3) (t - 2/3) (t - 1).
 double layer_error(double z0, double z1, const std::vector<CubicSegment>& cubics) {
   const double width = (z1 - z0) / static_cast<double>(cubics.size());
   double worst = 0;
