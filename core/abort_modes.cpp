@@ -90,10 +90,6 @@ std::vector<AbortCandidate> abort_candidates(const AbortConfig& request, const G
   return out;
 }
 
-double abort_margin(const AbortSummary& a, const AbortConfig& c, const OrbiterLimits& limits) {
-  return abort_margins(a, c, limits).smallest_first[0];
-}
-
 AbortMargins abort_margins(const AbortSummary& a, const AbortConfig& c,
                            const OrbiterLimits& limits) {
   AbortMargins out;
@@ -162,7 +158,7 @@ bool more_margin(const AbortCandidate& c, const AbortCandidate& b) {
     if (mc > mb + kMarginTie) return true;
     if (mc < mb - kMarginTie) return false;
   }
-  return n == 0 && c.margin > b.margin + kMarginTie;  // no criteria listed: the margin alone
+  return false;
 }
 
 std::size_t choose_candidate(const std::vector<AbortCandidate>& candidates) {

@@ -58,15 +58,12 @@ AbortConfig with_profile(const AbortConfig& request, const AbortSite& site, cons
 inline constexpr std::size_t kDownrangeSites = 10, kReturnSites = 4;
 inline constexpr double kAheadConeDeg = 60.0;
 
-// A dimensionless margin of a judged abort: the smallest of the criteria's fractional margins
-// (range 1 - r / r_max, the altitude window's distance to its nearer edge over half its width,
+// The dimensionless margins of a judged abort, each criterion's fractional one, smallest first:
+// range 1 - r / r_max, the altitude window's distance to its nearer edge over half its width,
 // each orbiter limit's 1 - peak / limit, the landing weight's, the normal load's; for an abort to
 // orbit short of its perigee (h_p - h_target) / h_target, in orbit the propellant left over the
-// orbiter's load). > 0: inside every criterion; < 0: the shortfall of the worst; -1 for an abort
-// that never reached a terminal state or an orbit.
-double abort_margin(const AbortSummary& a, const AbortConfig& c, const OrbiterLimits& limits);
-// Every one of those criteria's margins, smallest first (the first is abort_margin; -1 alone
-// without a terminal state or an orbit).
+// orbiter's load. The first is the abort's margin: > 0 inside every criterion, < 0 the shortfall
+// of the worst; -1 alone for an abort that never reached a terminal state or an orbit.
 AbortMargins abort_margins(const AbortSummary& a, const AbortConfig& c,
                            const OrbiterLimits& limits);
 

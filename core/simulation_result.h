@@ -126,7 +126,7 @@ struct LimitBreach {
 };
 
 // Every criterion's fractional margin of a judged abort, smallest first (abort_margins,
-// core/abort_modes.h): the first is abort_margin.
+// core/abort_modes.h): the first is the abort's margin.
 struct AbortMargins {
   static constexpr std::size_t kMaxCriteria = 8;
   std::array<double, kMaxCriteria> smallest_first{};
@@ -142,7 +142,7 @@ struct AbortCandidate {
   AbortOutcome outcome = AbortOutcome::kPending;
   std::string outcome_reason;
   double range_to_site_nmi = 0, terminal_altitude_ft = 0;  // NaN: no terminal state
-  double margin = 0;     // abort_margin: > 0 inside every criterion, < 0 short of one
+  double margin = 0;     // margins' first: > 0 inside every criterion, < 0 short of one
   AbortMargins margins;  // every criterion's (the choice's ties)
 };
 
@@ -161,7 +161,7 @@ struct AbortSummary {
   std::optional<AbortDecision> decision;  // mode auto: the candidates weighed
   std::optional<OrbitSummary> orbit;      // abort to orbit: the orbit at the end of the burn
   double orbit_propellant_fraction = 0;   // ... and the orbiter's propellant left, of its load
-  double margin = 0;                      // abort_margin of this outcome
+  double margin = 0;                      // margins' first, of this outcome
   AbortMargins margins;                   // every criterion's, smallest first
   std::optional<double> cutoff_t_s;
   CutoffReason cutoff_reason = CutoffReason::kNone;

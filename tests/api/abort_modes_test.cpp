@@ -113,6 +113,8 @@ TEST(AbortModes, ChooseCandidatePrefersOrbitThenDownrangeThenLaunchSite) {
     c.config.mode = m;
     c.outcome = o;
     c.margin = margin;
+    c.margins.smallest_first[0] = margin;
+    c.margins.count = 1;
     return c;
   };
   using M = AbortMode;
