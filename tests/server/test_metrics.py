@@ -138,7 +138,20 @@ def test_the_exposition_follows_the_grammar_after_work(server):
     server.wait_run(rid)
     server.get("/api/runs/999999")
     server.get("/")
+
+    def routes_of(fams):
+        return {ls["route"] for f in ("lass_http_requests_total",
+                                      "lass_http_request_duration_seconds")
+                for _, ls, _ in fams[f]["samples"]}
+
+    # A request is counted once its answer is written, which can be just after the client has
+    # read it (on another connection): scrape until the last one shows, for at most 10 s.
+    deadline = time.time() + 10
     fams = scrape(server)
+    while not {"/api/runs", "/api/runs/{id}", "static"} <= routes_of(fams) and \
+            time.time() < deadline:
+        time.sleep(0.05)
+        fams = scrape(server)
     want = {"lass_http_requests_total": "counter", "lass_http_request_duration_seconds":
             "histogram", "lass_runs_total": "counter", "lass_runs_running": "gauge",
             "lass_runs_queued": "gauge", "lass_runs_queue_limit": "gauge",
@@ -151,9 +164,7 @@ def test_the_exposition_follows_the_grammar_after_work(server):
     assert {f: fams[f]["type"] for f in want if f in fams} == want
     assert all(fams[f]["help"] for f in fams)
     # Routes by pattern only: every route label is a documented path, "static" or "unmatched".
-    routes = {ls["route"] for f in ("lass_http_requests_total",
-                                    "lass_http_request_duration_seconds")
-              for _, ls, _ in fams[f]["samples"]}
+    routes = routes_of(fams)
     assert {"/api/runs", "/api/runs/{id}", "static"} <= routes
     assert routes <= set(OPENAPI["paths"]) | {"static", "unmatched"}, routes
     assert not any(re.search(r"/\d", r) for r in routes)
