@@ -17,12 +17,18 @@ option(LASS_BUILD_TESTS "Build the test suite" ON)
 option(LASS_BUILD_BENCHMARKS "Build the Google Benchmark executables" ON)
 # lass_core with link-time optimisation: ~2.5 % fewer instructions per minor cycle, results
 # bit-identical; each executable's link takes ~4 s longer (docs/performance.md, fourth round).
-option(LASS_CORE_LTO "Build lass_core with link-time optimisation (GCC)" ON)
+option(LASS_CORE_LTO "Build lass_core with link-time optimisation (GCC; Clang: full LTO, lld)" ON)
 option(LASS_FUZZ "Build the libFuzzer targets in fuzz/ (clang++ only; docs/fuzzing.md)" OFF)
 set(LASS_SANITIZE "" CACHE STRING
     "Sanitizers for every target, e.g. address,undefined (empty: none; docs/fuzzing.md)")
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+# No fused multiply-add, at run time nor in the compiler's constant folding, so that GCC and Clang
+# builds give the same bytes. Clang's default (on) writes a * b + c as one contractible operation
+# even for a processor without FMA, runs it unfused, but folds it fused where the operands are
+# constants: ATMOS3's pressure at 100 km (a cancellation in its layer integral) came out 6 ulp
+# off the run-time value. GCC's ISO C++ mode is already off.
+add_compile_options(-ffp-contract=off)
 include(cmake/tuning.cmake)  # -mtune for the build machine (LASS_TUNE): same results, faster
 if(LASS_WERROR)
   add_compile_options(-Werror)

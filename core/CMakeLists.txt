@@ -3,12 +3,19 @@ file(GLOB LASS_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(lass_core STATIC ${LASS_CORE_SOURCES})
 target_include_directories(lass_core PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(lass_core PUBLIC Eigen3::Eigen)
-# GCC only: the fuzz build's clang would need its own LTO linker plugin.
-if(LASS_CORE_LTO AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+# Link-time optimisation (docs/performance.md, fourth and eleventh rounds). GCC's own; with
+# Clang, full (not CMake's default thin) LTO of the library's bitcode, which every executable
+# that links it then optimises at its link by lld (thin LTO left ~6 % of the cycle behind). The
+# fuzz build stays without: its instrumentation is what it measures.
+if(LASS_CORE_LTO AND NOT LASS_FUZZ)
   include(CheckIPOSupported)
   check_ipo_supported(RESULT lass_ipo_ok OUTPUT lass_ipo_error)
-  if(lass_ipo_ok)
+  if(lass_ipo_ok AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
     set_property(TARGET lass_core PROPERTY INTERPROCEDURAL_OPTIMIZATION ON)
+  elseif(lass_ipo_ok AND CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    set_property(TARGET lass_core PROPERTY INTERPROCEDURAL_OPTIMIZATION ON)  # llvm-ar, -flto=thin
+    target_compile_options(lass_core PRIVATE -flto=full)                      # the last one wins
+    target_link_options(lass_core INTERFACE -fuse-ld=lld -flto=full)
   else()
     message(WARNING "LASS_CORE_LTO: no link-time optimisation here: ${lass_ipo_error}")
   endif()

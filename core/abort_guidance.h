@@ -174,7 +174,6 @@ class AbortGuidance {
   bool vc_started_ = false;
   bool vc_phase_x_ = false;
   Eigen::Vector3d vc_a_prev_ = Eigen::Vector3d::Zero();
-  double vc_time_s_ = 0;
   bool have_output_ = false;
   AbortGuidanceOutput last_;
   // High-q phase: the roll held (from the first pass), the time it last flew.

@@ -1,8 +1,6 @@
 #include "core/flight_forces.h"
 
 #include <algorithm>
-#include <bit>
-#include <cstdint>
 
 #include "core/constants.h"
 #include "core/earth.h"
@@ -10,12 +8,6 @@
 
 namespace lass {
 namespace {
-
-bool same_bits(const EulerAngles& a, const EulerAngles& b) {
-  auto bits = [](double v) { return std::bit_cast<std::uint64_t>(v); };
-  return bits(a.theta_rad) == bits(b.theta_rad) && bits(a.psi_rad) == bits(b.psi_rad) &&
-         bits(a.phi_rad) == bits(b.phi_rad);
-}
 
 // Fraction of this step's thrust that brings |V| to the insertion target (1: not yet), with the
 // full-thrust step it flew on the way.
@@ -97,7 +89,7 @@ void integrate(const FlightContext& c, const FlightState& s, RigidBodyState& x,
   if (c.sc.integrator == Integrator::kSeed) {
     // EB from the environment when it was evaluated at this attitude (always, in practice);
     // the Euler rates of the derivative only for the integrator's first step.
-    const bool at_en = same_bits(x.euler, en.euler);
+    const bool at_en = en.evaluated_at(x.euler);
     const RigidBodyDerivative d =
         at_en ? rigid_body_derivative(x, loads_at(en), s.mass_slug, en.mass, c.gravity,
                                       en.body_to_platform, !integ.primed())

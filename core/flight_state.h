@@ -6,6 +6,8 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <bit>
+#include <cstdint>
 #include <optional>
 #include <span>
 
@@ -46,6 +48,13 @@ struct Environment {
   EulerAngles euler;
   EulerTrig euler_trig;  // of `euler`: also EOM's Euler rates at this state
   Eigen::Matrix3d body_to_platform = Eigen::Matrix3d::Identity();
+  // Whether `e` is the attitude this was evaluated at, to the bit (then euler_trig and
+  // body_to_platform are e's, exactly as built anew).
+  bool evaluated_at(const EulerAngles& e) const {
+    const auto bits = [](double v) { return std::bit_cast<std::uint64_t>(v); };
+    return bits(e.theta_rad) == bits(euler.theta_rad) && bits(e.psi_rad) == bits(euler.psi_rad) &&
+           bits(e.phi_rad) == bits(euler.phi_rad);
+  }
   // The table segments of the last evaluation, where the next one's searches start (any value
   // gives the same results).
   Table2D::Hint aero_hint;

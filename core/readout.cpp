@@ -135,9 +135,13 @@ Sample readout_sample(const FlightContext& c, const FlightState& s) {
   x.range_from_pad_nmi = range_from_pad_nmi(c, s);
   const Eigen::Vector3d site = site_platform(c, s.t);  // once: the range and the heading
   x.range_to_site_nmi = surface_range_nmi(c, site, s.body.position_ft);
+  // C_bp: AERO's, of this very attitude (always, in practice), else built anew; the same bits.
+  const Eigen::Matrix3d c_bp = s.env.evaluated_at(s.body.euler)
+                                   ? Eigen::Matrix3d(s.env.body_to_platform.transpose())
+                                   : platform_to_body(s.body.euler);
   const DisplayAngles d =
-      display_angles(s.body.position_ft, a.air_velocity_platform_fps, c.init.w_ep,
-                     platform_to_body(s.body.euler), site, x.relative_flight_path_rad, a.beta_rad);
+      display_angles(s.body.position_ft, a.air_velocity_platform_fps, c.init.w_ep, c_bp, site,
+                     x.relative_flight_path_rad, a.beta_rad);
   x.compass_heading_rad = d.compass_heading_rad;
   x.range_heading_rad = d.range_heading_rad;
   x.bank_rad = d.bank_rad;

@@ -239,6 +239,15 @@ TEST(Atmos3, WithoutLimitsSoundFollowsMolecularTemperatureAbove90km) {
   EXPECT_NEAR(r.speed_of_sound, std::sqrt(1830.65 / 288.15), 1e-12);
 }
 
+// The same bits from GCC and Clang (the top-level CMakeLists.txt's -ffp-contract=off): the base
+// pressures above 90 km are chained through each layer's integral, whose two terms nearly cancel,
+// and a compiler that folded its a * b + c fused (Clang's default) gave 2.968035208570064e-07
+// here. This value is the run-time evaluation's, which both compilers then agree on.
+TEST(Atmos3, PressureAt100kmIsTheRunTimeEvaluationsToTheBit) {
+  EXPECT_EQ(atmos3(100000.0).pressure, 2.968035208570061e-07);
+  EXPECT_EQ(atmos3(100000.0).density, 4.060001639446774e-07);
+}
+
 TEST(Atmos3, OutsideItsRangeEveryOutputIsNaN) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   for (const auto& [z, opt] : {std::pair{-5000.001, Atmos3Options{}}, std::pair{-1e6, no_limits()},
