@@ -5,8 +5,11 @@ target_include_directories(lass_core PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(lass_core PUBLIC Eigen3::Eigen)
 # Link-time optimisation (docs/performance.md, fourth and eleventh rounds). GCC's own; with
 # Clang, full (not CMake's default thin) LTO of the library's bitcode, which every executable
-# that links it then optimises at its link by lld (thin LTO left ~6 % of the cycle behind). The
-# fuzz build stays without: its instrumentation is what it measures.
+# that links it then optimises at its link by lld (thin LTO left ~6 % of the cycle behind), with
+# the inliner's threshold at 1000 (225 by default): the cycle's small functions (the Euler trig,
+# the derivative, the integrator step) then inline into their one caller, ~6 % less time, the
+# same results (inlining moves no floating-point operation). The fuzz build stays without: its
+# instrumentation is what it measures.
 if(LASS_CORE_LTO AND NOT LASS_FUZZ)
   include(CheckIPOSupported)
   check_ipo_supported(RESULT lass_ipo_ok OUTPUT lass_ipo_error)
@@ -15,7 +18,7 @@ if(LASS_CORE_LTO AND NOT LASS_FUZZ)
   elseif(lass_ipo_ok AND CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     set_property(TARGET lass_core PROPERTY INTERPROCEDURAL_OPTIMIZATION ON)  # llvm-ar, -flto=thin
     target_compile_options(lass_core PRIVATE -flto=full)                      # the last one wins
-    target_link_options(lass_core INTERFACE -fuse-ld=lld -flto=full)
+    target_link_options(lass_core INTERFACE -fuse-ld=lld -flto=full -Wl,-mllvm,-inline-threshold=1000)
   else()
     message(WARNING "LASS_CORE_LTO: no link-time optimisation here: ${lass_ipo_error}")
   endif()
