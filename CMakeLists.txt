@@ -15,8 +15,9 @@ endif()
 option(LASS_WERROR "Treat compiler warnings as errors" OFF)
 option(LASS_BUILD_TESTS "Build the test suite" ON)
 option(LASS_BUILD_BENCHMARKS "Build the Google Benchmark executables" ON)
-# lass_core with link-time optimisation: ~2.5 % fewer instructions per minor cycle, results
-# bit-identical; each executable's link takes ~4 s longer (docs/performance.md, fourth round).
+# lass_core with link-time optimisation, results bit-identical: GCC's ~2.5 % fewer instructions
+# per minor cycle (docs/performance.md, fourth round); Clang's full LTO by lld ~11 % less time
+# than GCC's build (eleventh round). Each executable's link takes a few seconds longer.
 option(LASS_CORE_LTO "Build lass_core with link-time optimisation (GCC; Clang: full LTO, lld)" ON)
 option(LASS_FUZZ "Build the libFuzzer targets in fuzz/ (clang++ only; docs/fuzzing.md)" OFF)
 set(LASS_SANITIZE "" CACHE STRING

@@ -13,14 +13,16 @@ target_link_libraries(lass_core PUBLIC Eigen3::Eigen)
 if(LASS_CORE_LTO AND NOT LASS_FUZZ)
   include(CheckIPOSupported)
   check_ipo_supported(RESULT lass_ipo_ok OUTPUT lass_ipo_error)
-  if(lass_ipo_ok AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-    set_property(TARGET lass_core PROPERTY INTERPROCEDURAL_OPTIMIZATION ON)
-  elseif(lass_ipo_ok AND CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
-    set_property(TARGET lass_core PROPERTY INTERPROCEDURAL_OPTIMIZATION ON)  # llvm-ar, -flto=thin
-    target_compile_options(lass_core PRIVATE -flto=full)                      # the last one wins
-    target_link_options(lass_core INTERFACE -fuse-ld=lld -flto=full -Wl,-mllvm,-inline-threshold=1000)
-  else()
+  if(NOT lass_ipo_ok)
     message(WARNING "LASS_CORE_LTO: no link-time optimisation here: ${lass_ipo_error}")
+  elseif(CMAKE_CXX_COMPILER_ID MATCHES "^(GNU|Clang)$")
+    # Clang: CMake's property gives llvm-ar and -flto=thin, which -flto=full (the last) overrides.
+    set_property(TARGET lass_core PROPERTY INTERPROCEDURAL_OPTIMIZATION ON)
+    if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+      target_compile_options(lass_core PRIVATE -flto=full)
+      target_link_options(lass_core INTERFACE -fuse-ld=lld -flto=full
+                          -Wl,-mllvm,-inline-threshold=1000)
+    endif()
   endif()
 endif()
 # The simulation never reads errno nor traps on floating-point exceptions: sqrt becomes one
